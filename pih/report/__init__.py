@@ -1,0 +1,1 @@
+"""Aggregation of trial rows into summary.csv and report.md; knows nothing about MuJoCo."""

@@ -1,0 +1,57 @@
+"""summary.csv: one row per strategy, in the campaign's order, with the paper's figures beside."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from pih.report.stats import wilson_interval
+
+SUMMARY_COLUMNS = [
+    "strategy", "trials", "successes", "success_rate", "ci_low", "ci_high",
+    "mean_time_s", "median_time_s", "std_time_s", "invalid", "errors",
+    "paper_success_rate", "paper_mean_time_s",
+]  # fmt: skip
+
+
+def rows_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
+    """Trial rows as a frame sorted by trial then strategy (nested fields flattened with '.')."""
+    frame = pd.json_normalize(rows) if rows else pd.DataFrame(columns=["trial", "strategy", "status", "success"])
+    return frame.sort_values(["trial", "strategy"], kind="stable").reset_index(drop=True)
+
+
+def summarise(rows: list[dict[str, Any]], campaign: dict[str, Any]) -> pd.DataFrame:
+    """Per strategy: trials, successes, Wilson 95 % interval, time of successful trials, paper values."""
+    frame = rows_frame(rows)
+    reference = (campaign.get("reference") or {}).get("strategies", {})
+    order = [s["label"] for s in campaign["strategies"]]
+    records = []
+    for label in [*order, *sorted(set(frame["strategy"]) - set(order))]:
+        group = frame[frame["strategy"] == label]
+        if group.empty:
+            continue
+        n = len(group)
+        successes = int(group["success"].sum())
+        times = group.loc[group["success"].astype(bool), "time_s"].to_numpy(dtype=float)
+        low, high = wilson_interval(successes, n)
+        paper = reference.get(label, {})
+        records.append(
+            {
+                "strategy": label,
+                "trials": n,
+                "successes": successes,
+                "success_rate": successes / n,
+                "ci_low": low,
+                "ci_high": high,
+                "mean_time_s": float(times.mean()) if len(times) else np.nan,
+                "median_time_s": float(np.median(times)) if len(times) else np.nan,
+                "std_time_s": float(times.std(ddof=1)) if len(times) > 1 else np.nan,
+                "invalid": int((group["status"] == "invalid").sum()),
+                "errors": int((group["status"] == "error").sum()),
+                "paper_success_rate": paper.get("success_rate", np.nan),
+                "paper_mean_time_s": paper.get("mean_time_s", np.nan),
+            }
+        )
+    return pd.DataFrame.from_records(records, columns=SUMMARY_COLUMNS)

@@ -1,0 +1,294 @@
+"""The rig: motion and sensing primitives that strategies use, advancing simulated time.
+
+Every primitive steps the physics, samples the wrist sensor at its own period, and watches the trial:
+the time budget and the safety stop raise `TrialStop` (a failed trial with its reason); a non-finite
+state or a penetration beyond a fraction of the radial clearance raises `InvalidSimulation`.
+The rig knows where the robot commands the peg (as a robot does); the true offset from the hole is only
+used for ground truth (`is_inserted`, the row's final offset), never handed to a strategy as a reading.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from pih.sim import carriage
+from pih.sim.scenes import BuiltScene
+from pih.sim.sensor import WristSensor, contact_point
+from pih.spec import LimitsSpec, RigSpec, SensorSpec
+
+MM = 1e-3
+_FREE_FALL_MARGIN_M = 2e-3  # travel past the surface that means the peg went straight into the hole
+
+
+class TrialStop(Exception):
+    """The trial ends as a failure with this reason (budget, safety stop)."""
+
+
+class BudgetExceeded(TrialStop):
+    pass
+
+
+class SafetyStop(TrialStop):
+    pass
+
+
+class InvalidSimulation(Exception):
+    """The physics stopped being trustworthy: the trial's row gets status `invalid`."""
+
+
+@dataclass
+class Trace:
+    """Time series at the sensor rate: time, commanded and true tip position, tared wrench."""
+
+    rows: list[list[float]] = field(default_factory=list)
+    columns: tuple[str, ...] = (
+        "t_s", "cmd_x_m", "cmd_y_m", "x_m", "y_m", "z_m", "fx_n", "fy_n", "fz_n", "mx_nm", "my_nm", "mz_nm",
+    )  # fmt: skip
+
+
+class Rig:
+    """Primitives over one scene's MjModel/MjData for one trial; see the module docstring for the stops."""
+
+    def __init__(
+        self,
+        scene: BuiltScene,
+        *,
+        rig: RigSpec,
+        sensor: SensorSpec,
+        limits: LimitsSpec,
+        rng: np.random.Generator,
+        trace: bool = False,
+    ) -> None:
+        self.model = scene.model
+        self.data = mujoco.MjData(self.model)
+        self.facts = scene.facts
+        self.spec = rig
+        self.limits = limits
+        self.sensor = WristSensor(sensor, timestep_s=self.model.opt.timestep, rng=rng)
+        self.dt = self.model.opt.timestep
+        self.trace = Trace() if trace else None
+
+        m = self.model
+        self._qx, self._qy, self._qz = (m.joint(n).qposadr[0] for n in carriage.SLIDES)
+        self._servo = (m.actuator(carriage.SERVO["x"]).id, m.actuator(carriage.SERVO["y"]).id)
+        self._feed = (m.actuator(carriage.FEED["x"]).id, m.actuator(carriage.FEED["y"]).id)
+        self._press = m.actuator(carriage.PRESS).id
+        self._force_adr = m.sensor(carriage.FT_FORCE).adr[0]
+        self._torque_adr = m.sensor(carriage.FT_TORQUE).adr[0]
+        self._pen_limit = rig.max_penetration_fraction * self.facts.radial_clearance_m
+
+        self.reading = np.zeros(6)
+        self.max_penetration_m = 0.0
+        self.max_force_n = 0.0
+        self.max_moment_nm = 0.0
+        self.finite = True
+        self.contact_z: float | None = None
+        self._steps = 0
+        self._t0 = 0.0
+        self._deadline = math.inf
+        self._armed = False  # safety stop and budget apply once the strategy has the rig
+
+    # ------------------------------------------------------------------ setup
+
+    def start(self, *, x_m: float, y_m: float) -> None:
+        """Place the peg tip at (x, y), approach_gap above the surface, tare the sensor, start the clock."""
+        d = self.data
+        d.qpos[[self._qx, self._qy, self._qz]] = x_m, y_m, self.facts.surface_z_m + self.spec.approach_gap_mm * MM
+        self._set_xy(x_m, y_m)
+        d.ctrl[self._press] = 0.0
+        mujoco.mj_forward(self.model, d)
+        samples = []
+        for _ in range(self.sensor.tare_samples * self.sensor.every):
+            self._step()
+            if self._steps % self.sensor.every == 0:
+                samples.append(self.sensor.filtered.copy())
+        self.sensor.tare(np.mean(samples, axis=0))
+        self.reading = self.sensor.filtered - self.sensor.offset
+        self._t0 = d.time
+        self._deadline = d.time + self.limits.time_budget_s
+        self._armed = True
+
+    # ------------------------------------------------------------------ state the robot knows
+
+    @property
+    def time(self) -> float:
+        """Simulated seconds since the strategy started."""
+        return self.data.time - self._t0
+
+    def time_left(self) -> float:
+        return self._deadline - self.data.time
+
+    def commanded_xy(self) -> np.ndarray:
+        """Where the robot commands the peg tip in the plane (metres)."""
+        return self.data.ctrl[list(self._servo)].copy()
+
+    def tip_z(self) -> float:
+        return float(self.data.qpos[self._qz])
+
+    def axial_travel(self) -> float:
+        """How far (m) the tip has moved along the insertion axis since contact was made."""
+        reference = self.facts.surface_z_m if self.contact_z is None else self.contact_z
+        return reference - self.tip_z()
+
+    def wrench(self) -> np.ndarray:
+        """The latest tared, filtered wrist reading (F in N, M in N·m about the sensor)."""
+        return self.reading.copy()
+
+    def contact_point(self) -> tuple[float, float]:
+        """Contact centroid on the tip plane from the current reading (see sensor.contact_point)."""
+        return contact_point(self.reading, lever_m=self.facts.peg_length_m)
+
+    # ------------------------------------------------------------------ primitives
+
+    def touch_down(self, force_n: float) -> bool:
+        """Approach at the touch force until contact, then ramp to `force_n`; False if the peg fell in."""
+        touch = self.spec.touch_force_n
+        self.data.ctrl[self._press] = -touch
+        speed = touch / self.spec.axial_damping_n_s_per_m
+        travel = self.spec.approach_gap_mm * MM + _FREE_FALL_MARGIN_M
+        steps = math.ceil(3 * travel / speed / self.dt)
+        fell_below = self.facts.surface_z_m - _FREE_FALL_MARGIN_M
+        touched = self._run(steps, until=lambda: self.reading[2] >= 0.5 * touch or self.tip_z() < fell_below)
+        if not touched or self.tip_z() < fell_below:
+            return False
+        self.contact_z = self.tip_z()
+        self.ramp_press(force_n)
+        return True
+
+    def ramp_press(self, force_n: float) -> None:
+        """Ramp the axial press linearly from its present value to `force_n` over the rig's ramp time."""
+        start = -self.data.ctrl[self._press]
+        steps = max(1, math.ceil(self.spec.press_ramp_s / self.dt))
+        self._run(steps, force=np.linspace(start, force_n, steps + 1)[1:])
+
+    def press(self, force_n: float, duration_s: float, until: Callable[[], bool] | None = None) -> bool:
+        """Hold the plane position and press with `force_n` for `duration_s`; True if `until` fired."""
+        self.data.ctrl[self._press] = -force_n
+        return self._run(math.ceil(duration_s / self.dt), until=until)
+
+    def follow(self, path_m: np.ndarray, velocity_m_s: np.ndarray, until: Callable[[], bool] | None = None) -> bool:
+        """Servo the tip along `path_m` (N, 2), one point per physics step, with velocity feed-forward.
+
+        Stops early, holding the reached point, when `until()` becomes true; returns whether it did.
+        """
+        return self._run(len(path_m), path=path_m, velocity=velocity_m_s, until=until)
+
+    def move_to(self, xy_m: np.ndarray, speed_m_s: float, until: Callable[[], bool] | None = None) -> bool:
+        """Straight line to `xy_m` at constant speed (then stop), under the present press."""
+        start = self.commanded_xy()
+        delta = np.asarray(xy_m, dtype=float) - start
+        steps = max(1, math.ceil(float(np.hypot(*delta)) / speed_m_s / self.dt))
+        s = np.arange(1, steps + 1)[:, None] / steps
+        velocity = np.repeat((delta / (steps * self.dt))[None, :], steps, axis=0)
+        velocity[-1] = 0.0
+        return self.follow(start + s * delta, velocity, until=until)
+
+    def comply(self) -> None:
+        """Re-centre the plane servo on where the peg actually is, so a caught peg is not dragged on."""
+        self._set_xy(self.data.qpos[self._qx], self.data.qpos[self._qy])
+
+    def insert(self, force_n: float, timeout_s: float) -> bool:
+        """Press down with `force_n`, complying in the plane, until the tip is at the insertion depth."""
+        self.comply()
+        self.data.ctrl[self._press] = -force_n
+        target = self.facts.surface_z_m - self.facts.insertion_depth_m
+        return self._run(math.ceil(timeout_s / self.dt), until=lambda: self.tip_z() <= target)
+
+    # ------------------------------------------------------------------ ground truth
+
+    def true_offset(self) -> tuple[float, float]:
+        """The peg axis's true offset from the hole axis (m): for the success test and rows, not strategies."""
+        return float(self.data.qpos[self._qx]), float(self.data.qpos[self._qy])
+
+    def is_inserted(self) -> bool:
+        """Success, defined once: tip below the insertion depth, within the clearance of the hole axis."""
+        depth = self.facts.surface_z_m - self.tip_z()
+        return depth >= self.facts.insertion_depth_m - 1e-9 and math.hypot(*self.true_offset()) <= (
+            self.facts.success_radius_m
+        )
+
+    # ------------------------------------------------------------------ stepping
+
+    def _set_xy(self, x_m: float, y_m: float) -> None:
+        ctrl = self.data.ctrl
+        ctrl[self._servo[0]], ctrl[self._servo[1]] = x_m, y_m
+        ctrl[self._feed[0]] = ctrl[self._feed[1]] = 0.0
+
+    def _run(
+        self,
+        steps: int,
+        *,
+        path: np.ndarray | None = None,
+        velocity: np.ndarray | None = None,
+        force: np.ndarray | None = None,
+        until: Callable[[], bool] | None = None,
+    ) -> bool:
+        ctrl = self.data.ctrl
+        sx, sy = self._servo
+        fx, fy = self._feed
+        press = self._press
+        for k in range(steps):
+            if path is not None:
+                ctrl[sx], ctrl[sy] = path[k]
+                ctrl[fx], ctrl[fy] = velocity[k]
+            if force is not None:
+                ctrl[press] = -force[k]
+            self._step()
+            if until is not None and until():
+                if path is not None:
+                    ctrl[fx] = ctrl[fy] = 0.0
+                return True
+        if path is not None:
+            ctrl[fx] = ctrl[fy] = 0.0
+        return False
+
+    def _step(self) -> None:
+        d = self.data
+        mujoco.mj_step(self.model, d)
+        self._steps += 1
+        if d.ncon:
+            contact = d.contact
+            penetration = float((contact.includemargin - contact.dist).max())
+            if penetration > self.max_penetration_m:
+                self.max_penetration_m = penetration
+                if penetration > self._pen_limit:
+                    raise InvalidSimulation(
+                        f"penetration {penetration * 1e6:.1f} µm exceeds {self.spec.max_penetration_fraction:g} "
+                        f"of the radial clearance ({self._pen_limit * 1e6:.1f} µm) at t={self.time:.3f} s"
+                    )
+        if self._steps % self.sensor.every == 0:
+            self._sample()
+        if d.time > self._deadline:
+            raise BudgetExceeded(f"time budget of {self.limits.time_budget_s:g} s used up")
+
+    def _sample(self) -> None:
+        d = self.data
+        if d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number or not np.isfinite(d.qpos).all():
+            self.finite = False
+            raise InvalidSimulation(f"non-finite or diverging state at t={self.time:.3f} s")
+        sd = d.sensordata
+        load = np.empty(6)
+        load[:3] = sd[self._force_adr : self._force_adr + 3]
+        load[3:] = sd[self._torque_adr : self._torque_adr + 3]
+        np.negative(load, out=load)
+        self.reading = self.sensor.update(load)
+        if not self._armed:
+            return
+        force = math.hypot(*self.reading[:3])
+        moment = math.hypot(*self.reading[3:])
+        self.max_force_n = max(self.max_force_n, force)
+        self.max_moment_nm = max(self.max_moment_nm, moment)
+        if self.trace is not None:
+            self.trace.rows.append(
+                [self.time, *d.ctrl[list(self._servo)], *d.qpos[[self._qx, self._qy, self._qz]], *self.reading]
+            )
+        if force >= self.limits.max_force_n or moment >= self.limits.max_moment_nm:
+            raise SafetyStop(
+                f"safety stop at t={self.time:.3f} s: |F| = {force:.1f} N, |M| = {moment:.2f} N·m "
+                f"(limits {self.limits.max_force_n:g} N, {self.limits.max_moment_nm:g} N·m)"
+            )
