@@ -54,5 +54,6 @@ def bench_campaign(path: Path, *, trials: int, jobs: int) -> Iterator[str]:
             start = time.perf_counter()
             run_campaign(spec, RunDirectory(Path(tmp) / "run"), jobs=n)
             rates[n] = len(tasks) / (time.perf_counter() - start)
-    yield f"trials/s: --jobs 1 {rates[1]:.2f}, --jobs {jobs} {rates[jobs]:.2f}: {rates[jobs] / rates[1]:.2f}x  (goal >= 1.7x)"
+    speedup = rates[jobs] / rates[1]
+    yield f"trials/s: --jobs 1 {rates[1]:.2f}, --jobs {jobs} {rates[jobs]:.2f}: {speedup:.2f}x  (goal >= 1.7x)"
     yield f"per-trial wall s: mean {wall / len(tasks):.3f}, simulated s per trial {np.mean(sim / len(tasks)):.2f}"

@@ -59,7 +59,8 @@ def select_strategies(spec: CampaignSpec, names: list[str] | None) -> list[str]:
         matches = [s.label for s in spec.strategies if name in (s.label, s.name)]
         if not matches:
             raise InputError(
-                f"--strategy {name!r}: not in campaign {spec.name!r}{close_matches(name, labels)}; "
+                f"--strategy {name!r}: not in campaign {spec.name!r}"
+                f"{close_matches(name, labels + [s.name for s in spec.strategies])}; "
                 f"its strategies: {', '.join(labels)}"
             )
         chosen.extend(m for m in matches if m not in chosen)
@@ -75,7 +76,7 @@ class Executor(ABC):
     @abstractmethod
     def map_unordered(self, fn: Callable[[TrialTask], Row], tasks: Iterable[TrialTask]) -> Iterator[Row]: ...
 
-    def close(self) -> None:
+    def close(self) -> None:  # noqa: B027 - nothing to stop for executors that run in this process
         """Stop at once, dropping unfinished work (used on Ctrl-C)."""
 
 
@@ -179,7 +180,9 @@ def run_campaign(
             executor.close()
             manifest.update(status="interrupted", interrupted=_now())
             run_dir.write_manifest(manifest)
-            raise CampaignInterrupted(f"{len(finished)} trials recorded this time, {len(todo) - len(finished)} left") from None
+            raise CampaignInterrupted(
+                f"{len(finished)} trials recorded this time, {len(todo) - len(finished)} left"
+            ) from None
         manifest.update(status="complete", finished=_now())
         run_dir.write_manifest(manifest)
     return RunSummary(run_dir=run_dir, rows=rows + finished, ran=len(finished), skipped=len(tasks) - len(todo))

@@ -30,9 +30,7 @@ class Registry(Generic[T]):
         items = self._loaded()
         name = cls.name  # type: ignore[attr-defined]
         if name in items and items[name] is not cls:
-            raise InputError(
-                f"{self.kind} {name!r} is registered twice: by {_where(items[name])} and by {_where(cls)}"
-            )
+            raise InputError(f"{self.kind} {name!r} is registered twice: by {_where(items[name])} and by {_where(cls)}")
         items[name] = cls
         return cls
 

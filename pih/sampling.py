@@ -12,7 +12,12 @@ from pih.spec import InitialErrorSpec, Normal, UniformDisc, UniformSquare
 def sample_initial_error(spec: InitialErrorSpec, rng: np.random.Generator) -> dict[str, float]:
     """Peg-axis offset from the hole axis (mm) and, if asked, the tilt of the peg axis (degrees)."""
     x, y = _sample_position(spec.position, rng)
-    error = {"x_mm": x, "y_mm": y, "distance_mm": math.hypot(x, y), "azimuth_deg": math.degrees(math.atan2(y, x))}
+    error = {
+        "x_mm": x,
+        "y_mm": y,
+        "distance_mm": math.hypot(x, y),
+        "azimuth_deg": math.degrees(math.atan2(y, x)),
+    }
     if spec.orientation is not None:
         error["tilt_azimuth_deg"] = float(rng.uniform(0.0, 360.0))
         error["tilt_deg"] = float(rng.uniform(0.0, spec.orientation.max_deg))

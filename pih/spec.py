@@ -26,6 +26,7 @@ from pydantic import (
     PositiveFloat,
     PositiveInt,
     ValidationError,
+    field_validator,
     model_validator,
 )
 
@@ -92,6 +93,13 @@ class ScenarioSpec(Strict):
     rig: RigSpec = RigSpec()
     sensor: SensorSpec = SensorSpec()
 
+    @field_validator("scene")
+    @classmethod
+    def _known_scene(cls, scene: str) -> str:
+        from pih.sim.scenes import SCENES
+
+        return _registered(SCENES, scene)
+
 
 class UniformDisc(Strict):
     """Offset uniform over a disc (area-uniform, not radius-uniform)."""
@@ -148,11 +156,26 @@ class StrategySpec(Strict):
     label: str = ""
     params: dict[str, Any] = {}
 
+    @field_validator("name")
+    @classmethod
+    def _known_strategy(cls, name: str) -> str:
+        from pih.strategies import STRATEGIES
+
+        return _registered(STRATEGIES, name)
+
     @model_validator(mode="after")
     def _default_label(self) -> StrategySpec:
         if not self.label:
             object.__setattr__(self, "label", self.name)
         return self
+
+
+def _registered(registry: Any, name: str) -> str:
+    try:
+        registry.get(name)
+    except InputError as exc:
+        raise ValueError(str(exc)) from None
+    return name
 
 
 class ReferenceRow(Strict):
@@ -319,8 +342,7 @@ class _Resolver:
                 )
         if isinstance(data.get("strategies"), list):
             data["strategies"] = [
-                self._expand("strategy", item, ("strategies", i), path)
-                for i, item in enumerate(data["strategies"])
+                self._expand("strategy", item, ("strategies", i), path) for i, item in enumerate(data["strategies"])
             ]
         self.doc.data = data
         return self.doc
@@ -335,7 +357,7 @@ class _Resolver:
         elif isinstance(value, dict) and "from" in value:
             base, overrides = value["from"], {k: v for k, v in value.items() if k != "from"}
             if not isinstance(base, str):
-                where = self.doc.locate(prefix + ("from",))
+                where = self.doc.locate((*prefix, "from"))
                 raise InputError(f"{where}: {'.'.join(map(str, prefix))}.from: expected a fragment name")
         else:
             return value
@@ -459,7 +481,7 @@ def describe_validation_error(
                 message += f"; allowed: {', '.join(fields)}"
         elif item["type"] == "missing":
             message = "required key is missing"
-        else:
+        elif not isinstance(item["input"], dict | list):
             message += f" (got {item['input']!r})"
         lines.append(f"{doc.locate(path)}: {dotted or '<top>'}: {message}")
     return "\n".join(lines)
@@ -499,11 +521,7 @@ def _with_plugin_params(spec: CampaignSpec, doc: _Document) -> CampaignSpec:
     from pih.strategies import STRATEGIES
 
     def checked(registry: Any, name: str, params: dict[str, Any], at: tuple[Any, ...], key: str) -> Any:
-        try:
-            cls = registry.get(name)
-        except InputError as exc:
-            where = at + ("scene" if key == "geometry" else "name",)
-            raise InputError(f"{doc.locate(where)}: {'.'.join(map(str, where))}: {exc}") from None
+        cls = registry.get(name)
         try:
             return cls.Params.model_validate(params).model_dump(mode="json")
         except ValidationError as err:

@@ -59,7 +59,12 @@ def run_trial(task: TrialTask, *, trace: bool = False) -> dict[str, Any]:
         scene = scene_for(task.scenario)
         rng = strategy_rng(task.seed, task.strategy.label)
         rig = Rig(
-            scene, rig=task.scenario.rig, sensor=task.scenario.sensor, limits=task.limits, rng=rng, trace=trace
+            scene,
+            rig=task.scenario.rig,
+            sensor=task.scenario.sensor,
+            limits=task.limits,
+            rng=rng,
+            trace=trace,
         )
         rig.start(x_m=task.initial_error["x_mm"] * MM, y_m=task.initial_error["y_mm"] * MM)
         strategy = STRATEGIES.get(task.strategy.name).from_dict(task.strategy.params)

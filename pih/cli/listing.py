@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from enum import Enum
+from enum import StrEnum
 from pathlib import Path
 from typing import Annotated
 
@@ -14,7 +14,7 @@ from pih.spec import find_configs_dir, fragment_names
 from pih.strategies import STRATEGIES
 
 
-class Kind(str, Enum):
+class Kind(StrEnum):
     strategies = "strategies"
     scenarios = "scenarios"
     campaigns = "campaigns"

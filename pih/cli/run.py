@@ -11,7 +11,14 @@ import pandas as pd
 import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-from pih.campaign import CampaignInterrupted, default_jobs, plan, rows_equal_except_wall, run_campaign
+from pih.campaign import (
+    CampaignInterrupted,
+    default_jobs,
+    plan,
+    rows_equal_except_wall,
+    run_campaign,
+    select_strategies,
+)
 from pih.cli.common import exit_codes, print_summary, stderr
 from pih.errors import CheckFailed, InputError
 from pih.report.build import build_report
@@ -35,9 +42,12 @@ def campaign(
     seed: Annotated[int | None, typer.Option(min=0, help="Override the campaign's seed.")] = None,
     jobs: Annotated[int, typer.Option(min=0, help="Worker processes; 0 means all cores.")] = 0,
     out: Annotated[Path | None, typer.Option(help="Run directory (default results/<campaign>/<time>-<hash>).")] = None,
-    resume: Annotated[bool, typer.Option("--resume", help="Finish the run in --out, skipping finished trials.")] = False,
+    resume: Annotated[
+        bool, typer.Option("--resume", help="Finish the run in --out, skipping finished trials.")
+    ] = False,
     strategy: Annotated[
-        list[str] | None, typer.Option("--strategy", help="Run only this strategy (label or name); repeatable.")
+        list[str] | None,
+        typer.Option("--strategy", help="Run only this strategy (label or name); repeatable."),
     ] = None,
 ) -> None:
     """Run every trial of a campaign for every strategy, write the run directory, print the table.
@@ -49,6 +59,7 @@ def campaign(
     spec = load_campaign(path, trials=trials, seed=seed)
     if resume and out is None:
         raise InputError("--resume needs --out RUN_DIR: the run directory to finish")
+    select_strategies(spec, strategy)
     run_dir = RunDirectory(out or default_run_dir(spec))
     if resume and not run_dir.exists():
         raise InputError(f"{run_dir.path}: no run to resume ({run_dir.manifest_path.name} not found)")

@@ -43,14 +43,17 @@ TABLE_HEADER = [
 
 def render_report(summary: pd.DataFrame, rows: list[dict[str, Any]], manifest: dict[str, Any]) -> str:
     campaign = manifest["campaign"]
+    code = manifest.get("code", {})
+    commit = (code.get("commit") or "no git") + (", dirty" if code.get("dirty") else "")
+    mujoco_version = manifest.get("versions", {}).get("mujoco")
     lines = [
         f"# {campaign['name']}",
         "",
         campaign.get("description", "").strip(),
         "",
-        f"- seed {campaign['seed']}, {campaign['trials']} trials per strategy, scenario `{campaign['scenario']['name']}`",
-        f"- code {manifest.get('code', {}).get('version')} ({manifest.get('code', {}).get('commit') or 'no git'}"
-        f"{', dirty' if manifest.get('code', {}).get('dirty') else ''}), mujoco {manifest.get('versions', {}).get('mujoco')}",
+        f"- seed {campaign['seed']}, {campaign['trials']} trials per strategy, "
+        f"scenario `{campaign['scenario']['name']}`",
+        f"- code {code.get('version')} ({commit}), mujoco {mujoco_version}",
         "- times are simulated seconds of successful trials; success is the peg at depth within the clearance",
         "",
         "| " + " | ".join(TABLE_HEADER) + " |",

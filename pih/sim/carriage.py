@@ -43,7 +43,10 @@ def add_carriage(spec: mujoco.MjSpec) -> mujoco.MjsBody:
 def add_wrist_sensor(spec: mujoco.MjSpec, body: mujoco.MjsBody, *, pos: list[float]) -> None:
     """A force and a torque sensor at the wrist site on `body` (the peg side of the wrist)."""
     body.add_site(name=FT_SITE, pos=pos)
-    for name, kind in ((FT_FORCE, mujoco.mjtSensor.mjSENS_FORCE), (FT_TORQUE, mujoco.mjtSensor.mjSENS_TORQUE)):
+    for name, kind in (
+        (FT_FORCE, mujoco.mjtSensor.mjSENS_FORCE),
+        (FT_TORQUE, mujoco.mjtSensor.mjSENS_TORQUE),
+    ):
         spec.add_sensor(name=name, type=kind, objtype=mujoco.mjtObj.mjOBJ_SITE, objname=FT_SITE)
 
 

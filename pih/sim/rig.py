@@ -98,7 +98,11 @@ class Rig:
     def start(self, *, x_m: float, y_m: float) -> None:
         """Place the peg tip at (x, y), approach_gap above the surface, tare the sensor, start the clock."""
         d = self.data
-        d.qpos[[self._qx, self._qy, self._qz]] = x_m, y_m, self.facts.surface_z_m + self.spec.approach_gap_mm * MM
+        d.qpos[[self._qx, self._qy, self._qz]] = (
+            x_m,
+            y_m,
+            self.facts.surface_z_m + self.spec.approach_gap_mm * MM,
+        )
         self._set_xy(x_m, y_m)
         d.ctrl[self._press] = 0.0
         mujoco.mj_forward(self.model, d)
@@ -285,7 +289,12 @@ class Rig:
         self.max_moment_nm = max(self.max_moment_nm, moment)
         if self.trace is not None:
             self.trace.rows.append(
-                [self.time, *d.ctrl[list(self._servo)], *d.qpos[[self._qx, self._qy, self._qz]], *self.reading]
+                [
+                    self.time,
+                    *d.ctrl[list(self._servo)],
+                    *d.qpos[[self._qx, self._qy, self._qz]],
+                    *self.reading,
+                ]
             )
         if force >= self.limits.max_force_n or moment >= self.limits.max_moment_nm:
             raise SafetyStop(

@@ -61,7 +61,10 @@ class Spiral(Strategy):
         p = self.params
         if rig.touch_down(p.press_n):
             path, velocity = archimedes_spiral(
-                pitch_m=p.pitch_mm * MM, speed_m_s=p.speed_mm_s * MM, dt_s=rig.dt, max_radius_m=p.max_radius_mm * MM
+                pitch_m=p.pitch_mm * MM,
+                speed_m_s=p.speed_mm_s * MM,
+                dt_s=rig.dt,
+                max_radius_m=p.max_radius_mm * MM,
             )
             caught = rig.follow(rig.commanded_xy() + path, velocity, until=lambda: rig.axial_travel() >= p.drop_mm * MM)
             if not caught:

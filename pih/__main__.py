@@ -1,0 +1,5 @@
+"""`python -m pih` is the `pih` command."""
+
+from pih.cli import main
+
+main()

@@ -1,0 +1,102 @@
+"""The CLI through CliRunner: help, list, validate, run, report, replay."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from pih.cli import app
+from tests.conftest import small_campaign
+
+runner = CliRunner()
+
+
+@pytest.mark.parametrize(
+    "command",
+    [[], ["run"], ["run", "campaign"], ["run", "trial"], ["report"], ["validate"], ["list"], ["bench"]],
+)
+def test_every_command_explains_itself_with_an_example(command: list[str]) -> None:
+    result = runner.invoke(app, [*command, "--help"])
+    assert result.exit_code == 0
+    assert "Example" in result.stdout or command == ["run"]
+
+
+def test_list_everything(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(Path(__file__).resolve().parents[2])
+    assert "spiral: Press the peg" in runner.invoke(app, ["list", "strategies"]).stdout
+    assert "round_60mm:" in runner.invoke(app, ["list", "scenarios"]).stdout
+    campaigns = runner.invoke(app, ["list", "campaigns"]).stdout
+    assert "spiral_60mm: 30 trials" in campaigns and "quickstart" in campaigns
+    assert runner.invoke(app, ["list", "widgets"]).exit_code == 2
+
+
+def test_validate_reports_ok_and_bad(write_campaign, tmp_path: Path) -> None:
+    good = write_campaign(small_campaign(), "good.yaml")
+    write_campaign(small_campaign(trials=-1), "bad.yaml")
+    result = runner.invoke(app, ["validate", str(good)])
+    assert result.exit_code == 0 and "ok:" in result.stdout
+    result = runner.invoke(app, ["validate", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "ok: " in result.stdout and "bad.yaml" in result.stderr and "trials" in result.stderr
+
+
+def test_run_report_and_replay(write_campaign, tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    result = runner.invoke(
+        app,
+        ["run", "campaign", str(write_campaign(small_campaign(trials=2))), "--out", str(out), "--jobs", "1"],
+    )
+    assert result.exit_code == 0, result.output
+    assert result.stdout.strip().splitlines()[-1] == str(out)
+    assert "Archimedes spiral" in result.stdout
+    for name in ("manifest.json", "trials.jsonl", "summary.csv", "report.md", "scene.xml"):
+        assert (out / name).is_file(), name
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["status"] == "complete" and manifest["versions"]["mujoco"].startswith("4.0")
+    assert manifest["campaign"]["strategies"][0]["params"]["pitch_mm"] == 0.08
+    (out / "summary.csv").unlink()
+    report = runner.invoke(app, ["report", str(out)])
+    assert report.exit_code == 0 and (out / "summary.csv").read_text().startswith("strategy,trials,successes")
+    replay = runner.invoke(app, ["run", "trial", str(out), "--trial", "1", "--strategy", "spiral", "--trace"])
+    assert replay.exit_code == 0, replay.output
+    assert "replay identical" in replay.stderr
+    trace = (out / "traces" / "trial-1-Archimedes_spiral.csv").read_text().splitlines()
+    assert trace[0].startswith("t_s,cmd_x_m") and len(trace) > 100
+
+
+def test_replay_that_differs_exits_1(write_campaign, tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    runner.invoke(
+        app,
+        ["run", "campaign", str(write_campaign(small_campaign(trials=1))), "--out", str(out), "--jobs", "1"],
+    )
+    row = json.loads((out / "trials.jsonl").read_text())
+    row["time_s"] += 1.0
+    (out / "trials.jsonl").write_text(json.dumps(row) + "\n")
+    result = runner.invoke(app, ["run", "trial", str(out), "--trial", "0", "--strategy", "Archimedes spiral"])
+    assert result.exit_code == 1 and "time_s" in result.stderr
+
+
+def test_report_on_corrupt_results_exits_2_and_writes_nothing(tmp_path: Path, write_campaign) -> None:
+    out = tmp_path / "run"
+    runner.invoke(
+        app,
+        ["run", "campaign", str(write_campaign(small_campaign(trials=1))), "--out", str(out), "--jobs", "1"],
+    )
+    (out / "summary.csv").unlink()
+    (out / "trials.jsonl").write_text("garbage\n")
+    result = runner.invoke(app, ["report", str(out)])
+    assert result.exit_code == 2 and "trials.jsonl:1: corrupt trial row" in result.stderr
+    assert not (out / "summary.csv").exists()
+    assert runner.invoke(app, ["report", str(tmp_path / "nowhere")]).exit_code == 2
+
+
+def test_resume_needs_out_and_unknown_strategy_filter(write_campaign) -> None:
+    campaign = str(write_campaign(small_campaign()))
+    result = runner.invoke(app, ["run", "campaign", campaign, "--resume"])
+    assert result.exit_code == 2 and "--resume needs --out" in result.stderr
+    result = runner.invoke(app, ["run", "campaign", campaign, "--strategy", "spirl", "--out", "/nonexistent/x"])
+    assert result.exit_code == 2 and "did you mean" in result.stderr

@@ -1,0 +1,46 @@
+"""Shared fixtures: a small real campaign written into a temporary folder, using the repo's configs."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def small_campaign(**overrides) -> dict:
+    """Four spiral trials from starts within 0.3 mm: real physics, about a second of CPU in all."""
+    campaign = {
+        "name": "small",
+        "seed": 11,
+        "trials": 4,
+        "scenario": "round_60mm",
+        "initial_error": {"position": {"kind": "uniform_disc", "radius_mm": 0.3}},
+        "limits": {"time_budget_s": 10.0},
+        "strategies": ["spiral_60mm"],
+        "reference": {
+            "source": "test",
+            "strategies": {"Archimedes spiral": {"success_rate": 1.0, "mean_time_s": 228.1}},
+        },
+    }
+    campaign.update(overrides)
+    return campaign
+
+
+@pytest.fixture(autouse=True)
+def repo_configs(monkeypatch: pytest.MonkeyPatch) -> Path:
+    """Fragments resolve from the repository's configs/, wherever the test writes its campaign."""
+    monkeypatch.setenv("PIH_CONFIGS", str(REPO / "configs"))
+    return REPO / "configs"
+
+
+@pytest.fixture
+def write_campaign(tmp_path: Path):
+    def write(data: dict | str, name: str = "campaign.yaml") -> Path:
+        path = tmp_path / name
+        path.write_text(data if isinstance(data, str) else yaml.safe_dump(data, sort_keys=False))
+        return path
+
+    return write

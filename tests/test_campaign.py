@@ -1,0 +1,124 @@
+"""Runner: identical rows serial, parallel, interrupted and resumed, killed and resumed."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from pih.campaign import CampaignInterrupted, rows_equal_except_wall, run_campaign
+from pih.errors import InputError
+from pih.spec import load_campaign
+from pih.store import RunDirectory
+from tests.conftest import small_campaign
+
+
+def comparable(rows: list[dict]) -> list[dict]:
+    return sorted(
+        ({k: v for k, v in r.items() if k != "wall_s"} for r in rows),
+        key=lambda r: (r["trial"], r["strategy"]),
+    )
+
+
+@pytest.fixture(scope="module")
+def serial_rows(tmp_path_factory) -> list[dict]:
+    os.environ.setdefault("PIH_CONFIGS", str(Path(__file__).resolve().parents[1] / "configs"))
+    folder = tmp_path_factory.mktemp("serial")
+    path = folder / "c.yaml"
+    path.write_text(json.dumps(small_campaign()))
+    run = RunDirectory(folder / "run")
+    return comparable(run_campaign(load_campaign(path), run, jobs=1).rows)
+
+
+def test_serial_rows_are_real_and_complete(serial_rows) -> None:
+    assert [r["trial"] for r in serial_rows] == [0, 1, 2, 3]
+    for row in serial_rows:
+        assert row["status"] == "ok" and row["finite"] and row["max_penetration_mm"] < 0.01
+        assert row["success"] and 0 < row["time_s"] < 10
+        assert {
+            "trial",
+            "strategy",
+            "seed",
+            "status",
+            "success",
+            "time_s",
+            "reason",
+            "initial_error",
+        } <= row.keys()
+
+
+def test_parallel_rows_equal_serial(serial_rows, write_campaign, tmp_path: Path) -> None:
+    run = RunDirectory(tmp_path / "run")
+    rows = run_campaign(load_campaign(write_campaign(small_campaign())), run, jobs=2).rows
+    assert comparable(rows) == serial_rows
+    assert comparable(run.read_rows()[0]) == serial_rows
+
+
+def test_interrupt_then_resume_equals_serial(serial_rows, write_campaign, tmp_path: Path) -> None:
+    spec = load_campaign(write_campaign(small_campaign()))
+    run = RunDirectory(tmp_path / "run")
+
+    def stop_after_first(row: dict) -> None:
+        raise KeyboardInterrupt
+
+    with pytest.raises(CampaignInterrupted):
+        run_campaign(spec, run, jobs=1, on_row=stop_after_first)
+    assert run.read_manifest()["status"] == "interrupted"
+    assert len(run.read_rows()[0]) == 1
+    summary = run_campaign(spec, run, jobs=2, resume=True)
+    assert summary.skipped == 1 and summary.ran == 3
+    assert comparable(run.read_rows()[0]) == serial_rows
+    assert run.read_manifest()["status"] == "complete"
+
+
+def test_resume_refuses_a_changed_campaign(write_campaign, tmp_path: Path) -> None:
+    run = RunDirectory(tmp_path / "run")
+    run_campaign(load_campaign(write_campaign(small_campaign(trials=1))), run, jobs=1)
+    changed = load_campaign(write_campaign(small_campaign(trials=1, seed=12)))
+    with pytest.raises(InputError, match="campaign changed since this run started"):
+        run_campaign(changed, run, jobs=1, resume=True)
+    with pytest.raises(InputError, match="already holds files"):
+        run_campaign(changed, run, jobs=1)
+
+
+def test_killed_subprocess_run_resumes_to_the_same_rows(serial_rows, write_campaign, tmp_path: Path) -> None:
+    """A real `pih` process, SIGKILLed after its first row, then resumed: rows as a serial run."""
+    campaign = write_campaign(small_campaign())
+    out = tmp_path / "run"
+    command = [
+        sys.executable,
+        "-m",
+        "pih",
+        "run",
+        "campaign",
+        str(campaign),
+        "--out",
+        str(out),
+        "--jobs",
+        "1",
+    ]
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    trials = out / "trials.jsonl"
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and not (trials.exists() and trials.read_text().count("\n") >= 1):
+        time.sleep(0.02)
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    done_before = trials.read_text().count("\n")
+    assert 1 <= done_before < 4, "the kill should land mid-campaign"
+    result = subprocess.run([*command, "--resume"], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip().splitlines()[-1] == str(out)
+    rows = RunDirectory(out).read_rows()[0]
+    assert comparable(rows) == serial_rows
+
+
+def test_row_comparison_ignores_wall_time_only() -> None:
+    assert rows_equal_except_wall({"a": 1, "wall_s": 1}, {"a": 1, "wall_s": 2}) == []
+    assert rows_equal_except_wall({"a": 1.0}, {"a": 1.0000001}) == ["a"]

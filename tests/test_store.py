@@ -1,0 +1,56 @@
+"""Run directory: append-only rows, a cut-short last line, corrupt files, the lock."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from pih.errors import InputError
+from pih.store import RunDirectory
+
+
+def test_rows_round_trip_and_truncated_tail_is_repaired(tmp_path: Path) -> None:
+    run = RunDirectory(tmp_path / "run")
+    run.path.mkdir()
+    run.append({"trial": 0, "strategy": "a", "time_s": 0.1 + 0.2})
+    run.append({"trial": 1, "strategy": "a", "time_s": 1e-300})
+    with run.trials_path.open("a") as handle:
+        handle.write('{"trial": 2, "strat')  # a kill in the middle of a write
+    rows, truncated = run.read_rows()
+    assert truncated and [r["trial"] for r in rows] == [0, 1]
+    assert rows[0]["time_s"] == 0.1 + 0.2  # floats survive bit for bit
+    rows, truncated = run.read_rows(repair=True)
+    assert truncated
+    assert run.read_rows() == (rows, False)
+    assert run.trials_path.read_text().count("\n") == 2
+
+
+def test_corrupt_middle_line_is_an_input_error_and_nothing_changes(tmp_path: Path) -> None:
+    run = RunDirectory(tmp_path)
+    run.trials_path.write_text('{"trial": 0, "strategy": "a"}\nnot json\n{"trial": 1, "strategy": "a"}\n')
+    before = run.trials_path.read_bytes()
+    with pytest.raises(InputError, match=r"trials.jsonl:2: corrupt trial row"):
+        run.read_rows(repair=True)
+    assert run.trials_path.read_bytes() == before
+
+
+def test_manifest_errors(tmp_path: Path) -> None:
+    run = RunDirectory(tmp_path)
+    with pytest.raises(InputError, match="not a run directory"):
+        run.read_manifest()
+    run.manifest_path.write_text("{broken")
+    with pytest.raises(InputError, match="corrupt manifest"):
+        run.read_manifest()
+
+
+def test_lock_refuses_a_second_writer(tmp_path: Path) -> None:
+    run = RunDirectory(tmp_path / "run")
+    with (
+        run.lock(),
+        pytest.raises(InputError, match="another pih run is writing"),
+        RunDirectory(run.path).lock(),
+    ):
+        pass
+    with run.lock():  # released after the first holder leaves
+        pass
