@@ -11,27 +11,53 @@ import mujoco
 import numpy as np
 
 from pih.campaign import plan, run_campaign
+from pih.sim.rig import Rig
 from pih.spec import load_campaign
 from pih.store import RunDirectory
-from pih.trial import run_trial, scene_for
+from pih.trial import TrialTask, run_trial, scene_for
 
 
-def raw_step_seconds(task, steps: int) -> float:
-    """Wall time of `steps` bare mj_step calls on the trial's model, peg pressed on the plate at its start.
+class RecordingRig(Rig):
+    """A rig that keeps the control vector of every physics step, so the same steps can be replayed bare."""
 
-    This is the physics limit: the same model, contacts active as during the search, no Python control.
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self.initial_qpos = self.data.qpos.copy()
+        self.controls: list[np.ndarray] = []
+
+    def start(self, *, x_m: float, y_m: float) -> None:
+        self.initial_qpos[:3] = x_m, y_m, self.facts.surface_z_m + self.spec.approach_gap_mm * 1e-3
+        super().start(x_m=x_m, y_m=y_m)
+
+    def _step(self) -> None:
+        self.controls.append(self.data.ctrl.copy())
+        super()._step()
+
+
+def raw_step_seconds(task: TrialTask) -> tuple[float, int]:
+    """Wall time of bare mj_step over the very steps of the trial (same model, start and controls).
+
+    This is the physics limit the rig's overhead is measured against: no sensor, no checks, no Python
+    control law, just the recorded control vector written before each step.
     """
-    scene = scene_for(task.scenario)
-    model = scene.model
+    recorded: list[RecordingRig] = []
+
+    def factory(*args, **kwargs) -> RecordingRig:
+        recorded.append(RecordingRig(*args, **kwargs))
+        return recorded[-1]
+
+    run_trial(task, rig_class=factory)  # type: ignore[arg-type]
+    rig = recorded[0]
+    model = scene_for(task.scenario).model
     data = mujoco.MjData(model)
-    x, y = task.initial_error["x_mm"] * 1e-3, task.initial_error["y_mm"] * 1e-3
-    data.qpos[:3] = x, y, 0.0
-    data.ctrl[model.actuator("servo_x").id], data.ctrl[model.actuator("servo_y").id] = x, y
-    data.ctrl[model.actuator("press_z").id] = -10.0
+    data.qpos[:] = rig.initial_qpos
+    mujoco.mj_forward(model, data)
+    controls = rig.controls
     start = time.perf_counter()
-    for _ in range(steps):
+    for ctrl in controls:
+        data.ctrl[:] = ctrl
         mujoco.mj_step(model, data)
-    return time.perf_counter() - start
+    return time.perf_counter() - start, len(controls)
 
 
 def bench_campaign(path: Path, *, trials: int, jobs: int) -> Iterator[str]:
@@ -41,10 +67,9 @@ def bench_campaign(path: Path, *, trials: int, jobs: int) -> Iterator[str]:
     sim = wall = raw = 0.0
     for task in tasks:
         row = run_trial(task)
-        steps = round((row["time_s"] + task.scenario.sensor.tare_s) / task.scenario.physics.timestep_s)
         sim += row["time_s"]
         wall += row["wall_s"]
-        raw += raw_step_seconds(task, steps)
+        raw += raw_step_seconds(task)[0]
     yield f"campaign {spec.name}: {len(tasks)} trials, {sim:.1f} simulated s"
     yield f"real-time factor (one core): {sim / wall:.2f}  (goal >= 5)"
     yield f"overhead over raw mj_step, same model and step count: {wall / raw:.2f}x  (goal <= 1.3x)"
@@ -56,4 +81,4 @@ def bench_campaign(path: Path, *, trials: int, jobs: int) -> Iterator[str]:
             rates[n] = len(tasks) / (time.perf_counter() - start)
     speedup = rates[jobs] / rates[1]
     yield f"trials/s: --jobs 1 {rates[1]:.2f}, --jobs {jobs} {rates[jobs]:.2f}: {speedup:.2f}x  (goal >= 1.7x)"
-    yield f"per-trial wall s: mean {wall / len(tasks):.3f}, simulated s per trial {np.mean(sim / len(tasks)):.2f}"
+    yield f"per trial: {wall / len(tasks):.3f} wall s, {sim / len(tasks):.2f} simulated s"

@@ -43,8 +43,11 @@ def scene_for(scenario: ScenarioSpec) -> BuiltScene:
     return _SCENES[key]
 
 
-def run_trial(task: TrialTask, *, trace: bool = False) -> dict[str, Any]:
-    """The trial's row (DESIGN.md section 3); with `trace`, the row's `_trace` holds its time series."""
+def run_trial(task: TrialTask, *, trace: bool = False, rig_class: type[Rig] = Rig) -> dict[str, Any]:
+    """The trial's row (DESIGN.md section 3); with `trace`, the row's `_trace` holds its time series.
+
+    `rig_class` lets a benchmark substitute an instrumented rig; campaigns always use `Rig`.
+    """
     wall_start = time.perf_counter()
     row: dict[str, Any] = {
         "trial": task.trial,
@@ -58,7 +61,7 @@ def run_trial(task: TrialTask, *, trace: bool = False) -> dict[str, Any]:
     try:
         scene = scene_for(task.scenario)
         rng = strategy_rng(task.seed, task.strategy.label)
-        rig = Rig(
+        rig = rig_class(
             scene,
             rig=task.scenario.rig,
             sensor=task.scenario.sensor,

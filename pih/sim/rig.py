@@ -78,8 +78,9 @@ class Rig:
         self._servo = (m.actuator(carriage.SERVO["x"]).id, m.actuator(carriage.SERVO["y"]).id)
         self._feed = (m.actuator(carriage.FEED["x"]).id, m.actuator(carriage.FEED["y"]).id)
         self._press = m.actuator(carriage.PRESS).id
-        self._force_adr = m.sensor(carriage.FT_FORCE).adr[0]
-        self._torque_adr = m.sensor(carriage.FT_TORQUE).adr[0]
+        force_adr, torque_adr = m.sensor(carriage.FT_FORCE).adr[0], m.sensor(carriage.FT_TORQUE).adr[0]
+        self._ft_index = np.r_[force_adr : force_adr + 3, torque_adr : torque_adr + 3]
+        self._diverged = self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC]
         self._pen_limit = rig.max_penetration_fraction * self.facts.radial_clearance_m
 
         self.reading = np.zeros(6)
@@ -272,21 +273,21 @@ class Rig:
 
     def _sample(self) -> None:
         d = self.data
-        if d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number or not np.isfinite(d.qpos).all():
+        if self._diverged.number or not np.isfinite(d.qpos).all():
             self.finite = False
             raise InvalidSimulation(f"non-finite or diverging state at t={self.time:.3f} s")
-        sd = d.sensordata
-        load = np.empty(6)
-        load[:3] = sd[self._force_adr : self._force_adr + 3]
-        load[3:] = sd[self._torque_adr : self._torque_adr + 3]
-        np.negative(load, out=load)
+        load = d.sensordata[self._ft_index]
+        np.negative(load, out=load)  # MuJoCo reports the wrist's pull on the peg; the reading is the reverse
         self.reading = self.sensor.update(load)
         if not self._armed:
             return
-        force = math.hypot(*self.reading[:3])
-        moment = math.hypot(*self.reading[3:])
-        self.max_force_n = max(self.max_force_n, force)
-        self.max_moment_nm = max(self.max_moment_nm, moment)
+        fx, fy, fz, mx, my, mz = self.reading.tolist()
+        force = math.sqrt(fx * fx + fy * fy + fz * fz)
+        moment = math.sqrt(mx * mx + my * my + mz * mz)
+        if force > self.max_force_n:
+            self.max_force_n = force
+        if moment > self.max_moment_nm:
+            self.max_moment_nm = moment
         if self.trace is not None:
             self.trace.rows.append(
                 [

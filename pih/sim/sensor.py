@@ -35,12 +35,14 @@ class WristSensor:
     def update(self, true_load: np.ndarray) -> np.ndarray:
         """Take one sample of the true load (6,) and return the tared, filtered reading."""
         if self._next == len(self._noise):
-            self._noise = self._rng.standard_normal((_BLOCK, 6)) * self.sigma
+            self._noise = self._rng.standard_normal((_BLOCK, 6)) * self.sigma + self.bias
             self._next = 0
-        raw = true_load + self.bias + self._noise[self._next]
+        raw = true_load + self._noise[self._next]
         self._next += 1
         if self._primed:
-            self.filtered += self.alpha * (raw - self.filtered)
+            raw -= self.filtered
+            raw *= self.alpha
+            self.filtered += raw
         else:
             self.filtered[:] = raw
             self._primed = True
