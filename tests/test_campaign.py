@@ -122,3 +122,24 @@ def test_killed_subprocess_run_resumes_to_the_same_rows(serial_rows, write_campa
 def test_row_comparison_ignores_wall_time_only() -> None:
     assert rows_equal_except_wall({"a": 1, "wall_s": 1}, {"a": 1, "wall_s": 2}) == []
     assert rows_equal_except_wall({"a": 1.0}, {"a": 1.0000001}) == ["a"]
+
+
+def test_ctrl_c_on_a_parallel_run_says_how_to_resume(serial_rows, write_campaign, tmp_path: Path) -> None:
+    """SIGINT to a real `pih --jobs 2` process: exit 130, the resume command, and a run that resumes."""
+    campaign = write_campaign(small_campaign())
+    out = tmp_path / "run"
+    command = [sys.executable, "-m", "pih", "run", "campaign", str(campaign), "--out", str(out), "--jobs", "2"]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    trials = out / "trials.jsonl"
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and not (trials.exists() and trials.read_text().count("\n") >= 1):
+        time.sleep(0.02)
+    process.send_signal(signal.SIGINT)
+    _, stderr = process.communicate(timeout=60)
+    if process.returncode == 0:
+        pytest.skip("the run finished before the interrupt landed")
+    assert process.returncode == 130, stderr
+    assert f"--out {out} --resume" in stderr
+    assert json.loads((out / "manifest.json").read_text())["status"] == "interrupted"
+    subprocess.run([*command, "--resume"], check=True, capture_output=True, timeout=120)
+    assert comparable(RunDirectory(out).read_rows()[0]) == serial_rows
