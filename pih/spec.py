@@ -472,7 +472,7 @@ def describe_validation_error(
         loc = prefix + tuple(item["loc"])
         path = _data_path(doc.data, loc)
         dotted = ".".join(f"[{k}]" if isinstance(k, int) else str(k) for k in path).replace(".[", "[")
-        message = item["msg"]
+        message = item["msg"].removeprefix("Value error, ")
         if item["type"] == "extra_forbidden":
             owner = _model_at(model, loc[len(prefix) : -1]) if len(loc) > len(prefix) else model
             fields = list(owner.model_fields) if owner else []

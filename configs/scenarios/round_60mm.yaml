@@ -15,7 +15,7 @@ geometry:
   friction: 0.3                  # not stated: steel on machined steel with light oil, between 0.15 and 0.5
   insertion_depth_mm: 2.0        # not stated: 40x the clearance, unambiguous for "the peg is in"
 rig:
-  servo_stiffness_n_per_m: 1.0e5 # an industrial arm's tool-point stiffness is 1e5-1e6 N/m
+  servo_stiffness_n_per_m: 1.0e+5 # an industrial arm's tool-point stiffness is 1e5-1e6 N/m
   servo_damping_ratio: 1.0       # critically damped in the plane
   axial_damping_n_s_per_m: 1000  # free approach speed = force / damping: 10 mm/s at 10 N, 2 mm/s at touch
   approach_gap_mm: 0.5           # start 0.5 mm above the surface

@@ -6,6 +6,7 @@ import functools
 from collections.abc import Callable
 from typing import ParamSpec, TypeVar
 
+import pandas as pd
 import typer
 from rich.console import Console
 from rich.table import Table
@@ -40,7 +41,8 @@ def exit_codes(fn: Callable[P, R]) -> Callable[P, R]:
     return wrapper
 
 
-def print_summary(summary, title: str) -> None:
+def print_summary(summary: pd.DataFrame, title: str) -> None:
+    """The report table on stdout, one line per strategy."""
     table = Table(title=title, title_justify="left")
     for column in TABLE_HEADER:
         table.add_column(column, justify="left" if column == "strategy" else "right")
