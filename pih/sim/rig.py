@@ -146,7 +146,7 @@ class Rig:
 
     def contact_point(self) -> tuple[float, float]:
         """Contact centroid on the tip plane from the current reading (see sensor.contact_point)."""
-        return contact_point(self.reading, lever_m=self.facts.peg_length_m)
+        return contact_point(self.reading, lever_m=self.facts.sensor_height_m)
 
     # ------------------------------------------------------------------ primitives
 

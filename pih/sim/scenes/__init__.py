@@ -26,7 +26,7 @@ class SceneFacts:
     polygon_error_m: float
     insertion_depth_m: float
     surface_z_m: float
-    peg_length_m: float
+    sensor_height_m: float  # wrist sensor origin above the peg tip, along the peg axis
 
     @property
     def success_radius_m(self) -> float:

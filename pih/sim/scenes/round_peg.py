@@ -104,7 +104,7 @@ class RoundPeg(Scene):
             polygon_error_m=polygon_error(hole_r, boxes),
             insertion_depth_m=g.insertion_depth_mm * MM,
             surface_z_m=0.0,
-            peg_length_m=length,
+            sensor_height_m=length,
         )
         return BuiltScene(spec=spec, model=model, facts=facts, gains=gains)
 
