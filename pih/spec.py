@@ -295,6 +295,13 @@ def _reject_duplicate_keys(path: Path, node: yaml.Node | None) -> None:
 
 
 def _line_of(node: yaml.Node | None, path: tuple[Any, ...]) -> int | None:
+    """1-based line of the node at `path` below `node`, or None if the file does not hold that path."""
+    found = _subnode(node, path)
+    return found.start_mark.line + 1 if found is not None else None
+
+
+def _subnode(node: yaml.Node | None, path: tuple[Any, ...]) -> yaml.Node | None:
+    """The YAML node at key path `path` below `node` (None where the path leaves the tree)."""
     for key in path:
         if isinstance(node, yaml.MappingNode):
             node = next((v for k, v in node.value if k.value == str(key)), None)
@@ -302,9 +309,7 @@ def _line_of(node: yaml.Node | None, path: tuple[Any, ...]) -> int | None:
             node = node.value[key]
         else:
             return None
-        if node is None:
-            return None
-    return node.start_mark.line + 1 if node is not None else None
+    return node
 
 
 def find_configs_dir(start: Path) -> Path:
@@ -385,17 +390,6 @@ class _Resolver:
             f"{where}: {'.'.join(map(str, prefix))}: unknown {kind} {name!r}{close_matches(name, known)}; "
             f"known in {self.configs / FRAGMENT_KINDS[kind]}: {', '.join(known) or 'none'}"
         )
-
-
-def _subnode(node: yaml.Node | None, path: tuple[Any, ...]) -> yaml.Node | None:
-    for key in path:
-        if isinstance(node, yaml.MappingNode):
-            node = next((v for k, v in node.value if k.value == str(key)), None)
-        elif isinstance(node, yaml.SequenceNode) and isinstance(key, int) and key < len(node.value):
-            node = node.value[key]
-        else:
-            return None
-    return node
 
 
 def _deep_merge(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str, Any]:
