@@ -26,7 +26,11 @@ from pih.spec import CampaignSpec, campaign_from_dict, load_campaign
 from pih.store import RunDirectory
 from pih.trial import run_trial, scene_for
 
-app = typer.Typer(help="Run a campaign, or replay one trial of a run directory.", no_args_is_help=True)
+app = typer.Typer(
+    help="Run a campaign, or replay one trial of a run directory.\n\n"
+    "Example: pih run campaign campaigns/quickstart.yaml",
+    no_args_is_help=True,
+)
 
 
 def default_run_dir(spec: CampaignSpec) -> Path:

@@ -21,7 +21,7 @@ runner = CliRunner()
 def test_every_command_explains_itself_with_an_example(command: list[str]) -> None:
     result = runner.invoke(app, [*command, "--help"])
     assert result.exit_code == 0
-    assert "Example" in result.stdout or command == ["run"]
+    assert "Example" in result.stdout
 
 
 def test_list_everything(monkeypatch: pytest.MonkeyPatch) -> None:
