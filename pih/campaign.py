@@ -43,8 +43,11 @@ def plan(spec: CampaignSpec, *, strategies: list[str] | None = None) -> list[Tri
     for trial in range(spec.trials):
         seed = trial_seed(spec.seed, trial)
         error = sample_initial_error(spec.initial_error, error_rng(seed))
+        trace = trial in spec.trace_trials
         tasks.extend(
-            TrialTask(trial, seed, s, error, spec.scenario, spec.limits) for s in spec.strategies if s.label in chosen
+            TrialTask(trial, seed, s, error, spec.scenario, spec.limits, trace)
+            for s in spec.strategies
+            if s.label in chosen
         )
     return tasks
 
@@ -74,14 +77,14 @@ class Executor(ABC):
     """Runs trial tasks and yields their rows as they finish (in any order)."""
 
     @abstractmethod
-    def map_unordered(self, fn: Callable[[TrialTask], Row], tasks: Iterable[TrialTask]) -> Iterator[Row]: ...
+    def map_unordered(self, fn: Callable[[Any], Row], tasks: Iterable[Any]) -> Iterator[Row]: ...
 
     def close(self) -> None:  # noqa: B027 - nothing to stop for executors that run in this process
         """Stop at once, dropping unfinished work (used on Ctrl-C)."""
 
 
 class SerialExecutor(Executor):
-    def map_unordered(self, fn: Callable[[TrialTask], Row], tasks: Iterable[TrialTask]) -> Iterator[Row]:
+    def map_unordered(self, fn: Callable[[Any], Row], tasks: Iterable[Any]) -> Iterator[Row]:
         for task in tasks:
             yield fn(task)
 
@@ -94,7 +97,7 @@ class ProcessPoolExecutor(Executor):
     def __init__(self, jobs: int) -> None:
         self._pool = cf.ProcessPoolExecutor(max_workers=jobs, initializer=_ignore_sigint)
 
-    def map_unordered(self, fn: Callable[[TrialTask], Row], tasks: Iterable[TrialTask]) -> Iterator[Row]:
+    def map_unordered(self, fn: Callable[[Any], Row], tasks: Iterable[Any]) -> Iterator[Row]:
         futures = [self._pool.submit(fn, task) for task in tasks]
         for future in cf.as_completed(futures):
             yield future.result()
@@ -172,6 +175,9 @@ def run_campaign(
         finished: list[Row] = []
         try:
             for row in executor.map_unordered(run_trial, todo):
+                trace = row.pop("_trace", None)
+                if trace is not None:
+                    run_dir.write_trace(row["trial"], row["strategy"], trace.columns, trace.rows)
                 run_dir.append(row)
                 finished.append(row)
                 if on_row:

@@ -14,7 +14,7 @@ import json
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Annotated, Any, Literal, Union, get_args, get_origin
+from typing import Annotated, Any, Literal, TypeVar, Union, get_args, get_origin
 
 import yaml
 from pydantic import (
@@ -183,6 +183,7 @@ class ReferenceRow(Strict):
 
     success_rate: Annotated[float, Field(ge=0, le=1)] | None = None
     mean_time_s: NonNegativeFloat | None = None
+    accuracy: Annotated[float, Field(ge=0, le=1)] | None = None
     note: str = ""
 
 
@@ -203,6 +204,7 @@ class CampaignSpec(Strict):
     limits: LimitsSpec = LimitsSpec()
     strategies: Annotated[list[StrategySpec], Field(min_length=1)]
     reference: ReferenceSpec | None = None
+    trace_trials: list[NonNegativeInt] = []
 
     @model_validator(mode="after")
     def _labels_unique_and_referenced(self) -> CampaignSpec:
@@ -363,7 +365,7 @@ class _Resolver:
             base, overrides = value["from"], {k: v for k, v in value.items() if k != "from"}
             if not isinstance(base, str):
                 where = self.doc.locate((*prefix, "from"))
-                raise InputError(f"{where}: {'.'.join(map(str, prefix))}.from: expected a fragment name")
+                raise InputError(f"{where}: {key_path(prefix)}.from: expected a fragment name")
         else:
             return value
         path = self._fragment_path(kind, base, prefix, referrer)
@@ -387,7 +389,7 @@ class _Resolver:
         known = fragment_names(self.configs, kind)
         where = self.doc.locate(prefix)
         raise InputError(
-            f"{where}: {'.'.join(map(str, prefix))}: unknown {kind} {name!r}{close_matches(name, known)}; "
+            f"{where}: {key_path(prefix)}: unknown {kind} {name!r}{close_matches(name, known)}; "
             f"known in {self.configs / FRAGMENT_KINDS[kind]}: {', '.join(known) or 'none'}"
         )
 
@@ -420,6 +422,11 @@ def _data_path(data: Any, loc: tuple[Any, ...]) -> tuple[Any, ...]:
             data = None
         path.append(key)
     return tuple(path)
+
+
+def key_path(path: tuple[Any, ...]) -> str:
+    """('strategies', 0, 'params') -> 'strategies[0].params'."""
+    return ".".join(f"[{k}]" if isinstance(k, int) else str(k) for k in path).replace(".[", "[")
 
 
 def _model_at(model: Any, loc: tuple[Any, ...]) -> type[BaseModel] | None:
@@ -465,7 +472,7 @@ def describe_validation_error(
     for item in err.errors():
         loc = prefix + tuple(item["loc"])
         path = _data_path(doc.data, loc)
-        dotted = ".".join(f"[{k}]" if isinstance(k, int) else str(k) for k in path).replace(".[", "[")
+        dotted = key_path(path)
         message = item["msg"].removeprefix("Value error, ")
         if item["type"] == "extra_forbidden":
             owner = _model_at(model, loc[len(prefix) : -1]) if len(loc) > len(prefix) else model
@@ -483,34 +490,42 @@ def describe_validation_error(
 
 # --------------------------------------------------------------------------- public loading
 
+SpecModel = TypeVar("SpecModel", bound=BaseModel)
+
+
+def load_spec(path: str | Path, model: type[SpecModel], **overrides: Any) -> SpecModel:
+    """Read, resolve and validate a YAML spec with a `scenario:` (a campaign, a training set-up, ...).
+
+    Keyword overrides that are not None replace top-level keys (the CLI's --trials, --seed).
+    """
+    path = Path(path)
+    doc = _Resolver(path).load(path)
+    doc.data.update({k: v for k, v in overrides.items() if v is not None})
+    return _validate(doc, model)
+
 
 def load_campaign(path: str | Path, *, trials: int | None = None, seed: int | None = None) -> CampaignSpec:
     """Read, resolve and validate a campaign file; scene geometry and strategy params are checked too."""
-    path = Path(path)
-    doc = _Resolver(path).load(path)
-    if trials is not None:
-        doc.data["trials"] = trials
-    if seed is not None:
-        doc.data["seed"] = seed
-    return validate_campaign(doc)
-
-
-def validate_campaign(doc: _Document) -> CampaignSpec:
-    try:
-        spec = CampaignSpec.model_validate(doc.data)
-    except ValidationError as err:
-        raise InputError(describe_validation_error(err, doc, CampaignSpec)) from None
-    return _with_plugin_params(spec, doc)
+    return load_spec(path, CampaignSpec, trials=trials, seed=seed)
 
 
 def campaign_from_dict(data: dict[str, Any], *, source: str = "<manifest>") -> CampaignSpec:
     """Validate an already-resolved campaign (from a manifest), with the same plugin checks."""
     doc = _Document(data=json.loads(json.dumps(data)), sources={(): [_Source(Path(source), None)]})
-    return validate_campaign(doc)
+    return _validate(doc, CampaignSpec)
 
 
-def _with_plugin_params(spec: CampaignSpec, doc: _Document) -> CampaignSpec:
-    """Validate geometry against the scene's Params and each strategy's params against its Params."""
+def _validate(doc: _Document, model: type[SpecModel]) -> SpecModel:
+    try:
+        spec = model.model_validate(doc.data)
+    except ValidationError as err:
+        raise InputError(describe_validation_error(err, doc, model)) from None
+    return _with_plugin_params(spec, doc)
+
+
+def _with_plugin_params(spec: SpecModel, doc: _Document) -> SpecModel:
+    """Check what only the plugins know: geometry against the scene's Params, each strategy's params
+    against its Params and then against the whole campaign (e.g. a model file it needs)."""
     from pih.sim.scenes import SCENES
     from pih.strategies import STRATEGIES
 
@@ -521,13 +536,22 @@ def _with_plugin_params(spec: CampaignSpec, doc: _Document) -> CampaignSpec:
         except ValidationError as err:
             raise InputError(describe_validation_error(err, doc, cls.Params, (*at, key))) from None
 
-    scenario = spec.scenario
+    scenario = spec.scenario  # type: ignore[attr-defined]
     geometry = checked(SCENES, scenario.scene, scenario.geometry, ("scenario",), "geometry")
-    strategies = [
-        s.model_copy(update={"params": checked(STRATEGIES, s.name, s.params, ("strategies", i), "params")})
-        for i, s in enumerate(spec.strategies)
-    ]
-    SCENES.get(scenario.scene).check_supports(spec.initial_error, where=doc.locate(("initial_error",)))
-    return spec.model_copy(
-        update={"scenario": scenario.model_copy(update={"geometry": geometry}), "strategies": strategies}
-    )
+    update: dict[str, Any] = {"scenario": scenario.model_copy(update={"geometry": geometry})}
+    if isinstance(spec, CampaignSpec):
+        SCENES.get(scenario.scene).check_supports(spec.initial_error, where=doc.locate(("initial_error",)))
+        update["strategies"] = [
+            s.model_copy(update={"params": checked(STRATEGIES, s.name, s.params, ("strategies", i), "params")})
+            for i, s in enumerate(spec.strategies)
+        ]
+    resolved = spec.model_copy(update=update)
+    if isinstance(resolved, CampaignSpec):
+        for i, strategy in enumerate(resolved.strategies):
+            cls = STRATEGIES.get(strategy.name)
+            try:
+                cls.check_campaign(cls.Params.model_validate(strategy.params), resolved)
+            except InputError as exc:
+                where = ("strategies", i, "params")
+                raise InputError(f"{doc.locate(where)}: {key_path(where)}: {exc}") from None
+    return resolved

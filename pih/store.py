@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import contextlib
+import csv
 import fcntl
 import json
 import os
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -15,6 +16,10 @@ from pih.errors import InputError
 MANIFEST = "manifest.json"
 TRIALS = "trials.jsonl"
 LOCK = ".lock"
+
+
+def trace_name(trial: int, label: str) -> str:
+    return f"trial-{trial}-{''.join(c if c.isalnum() else '_' for c in label).strip('_')}.csv"
 
 
 class RunDirectory:
@@ -89,6 +94,18 @@ class RunDirectory:
             handle.write(json.dumps(row, sort_keys=True, allow_nan=True) + "\n")
             handle.flush()
             os.fsync(handle.fileno())
+
+    def write_trace(self, trial: int, label: str, columns: Sequence[str], rows: list[list[float]]) -> Path:
+        """traces/trial-<i>-<label>.csv: one trial's time series (written before its row is appended)."""
+        target = self.path / "traces" / trace_name(trial, label)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        tmp = target.with_name(target.name + ".tmp")
+        with tmp.open("w", newline="") as handle:
+            writer = csv.writer(handle)
+            writer.writerow(columns)
+            writer.writerows(rows)
+        os.replace(tmp, target)
+        return target
 
     # ------------------------------------------------------------------ locking
 

@@ -26,6 +26,7 @@ class TrialTask:
     initial_error: dict[str, float]
     scenario: ScenarioSpec
     limits: LimitsSpec
+    trace: bool = False
 
     @property
     def key(self) -> tuple[int, str]:
@@ -43,12 +44,13 @@ def scene_for(scenario: ScenarioSpec) -> BuiltScene:
     return _SCENES[key]
 
 
-def run_trial(task: TrialTask, *, trace: bool = False, rig_class: type[Rig] = Rig) -> dict[str, Any]:
-    """The trial's row (DESIGN.md section 3); with `trace`, the row's `_trace` holds its time series.
+def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig] = Rig) -> dict[str, Any]:
+    """The trial's row (DESIGN.md section 3); with `trace` (default: the task's), `_trace` holds its time series.
 
     `rig_class` lets a benchmark substitute an instrumented rig; campaigns always use `Rig`.
     """
     wall_start = time.perf_counter()
+    trace = task.trace if trace is None else trace
     row: dict[str, Any] = {
         "trial": task.trial,
         "strategy": task.strategy.label,

@@ -44,3 +44,36 @@ def write_campaign(tmp_path: Path):
         return path
 
     return write
+
+
+TINY_TRAINING = {
+    "name": "tiny",
+    "seed": 5,
+    "scenario": "keyed_60mm",
+    "out": "unused",
+    "dataset": {"samples_per_class": 12, "train_per_class": 9},
+    "cv_folds": 3,
+    "searches": {
+        "ga": {"population": 8, "generations": 3, "bits": 8, "patience": 2},
+        "pso": {"population": 6, "iterations": 2, "patience": 2},
+        "grid": {"C": [10.0, 100.0], "gamma": [1.0, 10.0]},
+    },
+}
+
+
+@pytest.fixture(scope="session")
+def tiny_models(tmp_path_factory: pytest.TempPathFactory):
+    """Dataset and the three classifiers trained on 12 samples per class (about 10 s on 2 cores)."""
+    import os
+
+    from pih.learn.config import TrainingSpec
+    from pih.learn.train import train_models
+    from pih.spec import load_spec
+
+    os.environ["PIH_CONFIGS"] = str(REPO / "configs")
+    folder = tmp_path_factory.mktemp("tiny_models")
+    path = folder / "tiny.yaml"
+    path.write_text(yaml.safe_dump(TINY_TRAINING))
+    spec = load_spec(path, TrainingSpec)
+    dataset, models = train_models(spec, out=folder, jobs=2, source=str(path))
+    return spec, dataset, {m.result.method: m for m in models}

@@ -25,9 +25,15 @@ def run_and_expect_input_error(campaign: Path, tmp_path: Path, *fragments: str) 
     return result.stderr
 
 
-def test_every_shipped_campaign_validates() -> None:
+def test_every_shipped_campaign_validates(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Each campaign validates, or (in a fresh clone) stops only on an untrained model, naming the command."""
+    monkeypatch.chdir(REPO)
     for path in sorted((REPO / "campaigns").glob("*.yaml")):
-        spec = load_campaign(path)
+        try:
+            spec = load_campaign(path)
+        except InputError as exc:
+            assert "train it with: pih train configs/training/" in str(exc), str(exc)
+            continue
         assert spec.trials >= 1 and spec.strategies
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from pih.cli import bench, listing, report, run, validate
+from pih.cli import bench, listing, report, run, train, validate
 
 app = typer.Typer(
     name="pih",
@@ -20,6 +20,7 @@ app.add_typer(run.app, name="run")
 app.command("report")(report.report)
 app.command("validate")(validate.validate)
 app.command("list")(listing.list_items)
+app.command("train")(train.train)
 app.command("bench")(bench.bench)
 
 

@@ -13,7 +13,7 @@ from rich.table import Table
 from rich.text import Text
 
 from pih.errors import CheckFailed, InputError
-from pih.report.markdown import TABLE_HEADER, table_rows
+from pih.report.markdown import summary_table
 
 P = ParamSpec("P")
 R = TypeVar("R")
@@ -44,8 +44,9 @@ def exit_codes(fn: Callable[P, R]) -> Callable[P, R]:
 def print_summary(summary: pd.DataFrame, title: str) -> None:
     """The report table on stdout, one line per strategy."""
     table = Table(title=title, title_justify="left")
-    for column in TABLE_HEADER:
+    header, rows = summary_table(summary)
+    for column in header:
         table.add_column(column, justify="left" if column == "strategy" else "right")
-    for cells in table_rows(summary):
+    for cells in rows:
         table.add_row(*(Text(c) for c in cells))
     stdout.print(table)

@@ -7,7 +7,6 @@ import json
 from pathlib import Path
 from typing import Annotated
 
-import pandas as pd
 import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
@@ -139,10 +138,7 @@ def trial(
     series = row.pop("_trace", None)
     typer.echo(json.dumps(row, indent=2, sort_keys=True))
     if series is not None:
-        name = f"trial-{index}-{_slug(task.strategy.label)}.csv"
-        (directory.path / "traces").mkdir(exist_ok=True)
-        target = directory.path / "traces" / name
-        pd.DataFrame(series.rows, columns=list(series.columns)).to_csv(target, index=False)
+        target = directory.write_trace(index, task.strategy.label, series.columns, series.rows)
         typer.echo(f"trace: {target}", err=True)
     recorded, _ = directory.read_rows()
     match = [r for r in recorded if r["trial"] == index and r["strategy"] == task.strategy.label]
@@ -153,7 +149,3 @@ def trial(
     if differences:
         raise CheckFailed(f"replay differs from the recorded row in: {', '.join(differences)}")
     typer.echo("replay identical to the recorded row", err=True)
-
-
-def _slug(text: str) -> str:
-    return "".join(c if c.isalnum() else "_" for c in text).strip("_")

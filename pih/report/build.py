@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import pandas as pd
 
+from pih.report.figures import write_figures
 from pih.report.markdown import render_report
 from pih.report.summary import summarise
 from pih.store import RunDirectory
@@ -18,6 +20,7 @@ class Report:
     rows: list[dict[str, Any]]
     markdown: str
     truncated: bool
+    figures: list[Path]
 
 
 def build_report(run_dir: RunDirectory) -> Report:
@@ -25,7 +28,8 @@ def build_report(run_dir: RunDirectory) -> Report:
     manifest = run_dir.read_manifest()
     rows, truncated = run_dir.read_rows()
     summary = summarise(rows, manifest["campaign"])
-    markdown = render_report(summary, rows, manifest)
+    figures = write_figures(run_dir.path, rows, manifest)
+    markdown = render_report(summary, rows, manifest, figures)
     run_dir.write_text("summary.csv", summary.to_csv(index=False))
     run_dir.write_text("report.md", markdown)
-    return Report(summary=summary, rows=rows, markdown=markdown, truncated=truncated)
+    return Report(summary=summary, rows=rows, markdown=markdown, truncated=truncated, figures=figures)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections import Counter
+from pathlib import Path
 from typing import Any
 
 import pandas as pd
@@ -17,12 +18,21 @@ def _sec(value: float) -> str:
     return "–" if value is None or math.isnan(value) else f"{value:.2f}"
 
 
-def table_rows(summary: pd.DataFrame) -> list[list[str]]:
-    """The report's table, shared by report.md and the console: one list of cells per strategy."""
-    return [
-        [
-            r.strategy,
-            str(r.trials),
+def summary_table(summary: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
+    """The report's table, shared by report.md and the console: header and one list of cells per strategy.
+
+    Classification accuracy (simulated beside the paper's) appears when a strategy classifies.
+    """
+    with_accuracy = bool(summary["accuracy"].notna().any()) if len(summary) else False
+    header = ["strategy", "trials"]
+    header += ["accuracy", "paper accuracy"] if with_accuracy else []
+    header += ["success (95 % CI)", "paper success", "mean time s", "median s", "std s", "paper mean s"]
+    header += ["invalid/errors"]
+    rows = []
+    for r in summary.itertuples():
+        cells = [r.strategy, str(r.trials)]
+        cells += [_pct(r.accuracy), _pct(r.paper_accuracy)] if with_accuracy else []
+        cells += [
             f"{_pct(r.success_rate)} [{_pct(r.ci_low)}, {_pct(r.ci_high)}]",
             _pct(r.paper_success_rate),
             _sec(r.mean_time_s),
@@ -31,17 +41,13 @@ def table_rows(summary: pd.DataFrame) -> list[list[str]]:
             _sec(r.paper_mean_time_s),
             f"{r.invalid}/{r.errors}",
         ]
-        for r in summary.itertuples()
-    ]
+        rows.append(cells)
+    return header, rows
 
 
-TABLE_HEADER = [
-    "strategy", "trials", "success (95 % CI)", "paper success",
-    "mean time s", "median s", "std s", "paper mean s", "invalid/errors",
-]  # fmt: skip
-
-
-def render_report(summary: pd.DataFrame, rows: list[dict[str, Any]], manifest: dict[str, Any]) -> str:
+def render_report(
+    summary: pd.DataFrame, rows: list[dict[str, Any]], manifest: dict[str, Any], figures: list[Path] = ()
+) -> str:
     campaign = manifest["campaign"]
     code = manifest.get("code", {})
     commit = (code.get("commit") or "no git") + (", dirty" if code.get("dirty") else "")
@@ -56,15 +62,17 @@ def render_report(summary: pd.DataFrame, rows: list[dict[str, Any]], manifest: d
         f"- code {code.get('version')} ({commit}), mujoco {mujoco_version}",
         "- times are simulated seconds of successful trials; success is the peg at depth within the clearance",
         "",
-        "| " + " | ".join(TABLE_HEADER) + " |",
-        "|" + "---|" * len(TABLE_HEADER),
     ]
-    lines += ["| " + " | ".join(cells) + " |" for cells in table_rows(summary)]
+    header, cells = summary_table(summary)
+    lines += ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(row) + " |" for row in cells]
     reference = campaign.get("reference")
     if reference:
         lines += ["", f"Paper figures: {reference['source']}."]
         notes = [f"- {label}: {row['note']}" for label, row in reference["strategies"].items() if row.get("note")]
         lines += notes
+    if figures:
+        lines += ["", "## Figures", ""] + [f"![{f.stem}]({f.name})" for f in figures]
     failures = Counter(
         (r["strategy"], r["status"], r["reason"].splitlines()[0] if r["reason"] else "")
         for r in rows

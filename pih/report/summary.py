@@ -12,7 +12,7 @@ from pih.report.stats import wilson_interval
 SUMMARY_COLUMNS = [
     "strategy", "trials", "successes", "success_rate", "ci_low", "ci_high",
     "mean_time_s", "median_time_s", "std_time_s", "invalid", "errors",
-    "paper_success_rate", "paper_mean_time_s",
+    "paper_success_rate", "paper_mean_time_s", "accuracy", "paper_accuracy",
 ]  # fmt: skip
 
 
@@ -20,6 +20,14 @@ def rows_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
     """Trial rows as a frame sorted by trial then strategy (nested fields flattened with '.')."""
     frame = pd.json_normalize(rows) if rows else pd.DataFrame(columns=["trial", "strategy", "status", "success"])
     return frame.sort_values(["trial", "strategy"], kind="stable").reset_index(drop=True)
+
+
+def classification_accuracy(group: pd.DataFrame) -> float:
+    """Correct / all classifications over every trial of a strategy (how paper 000 counts its accuracy)."""
+    if "classifications" not in group:
+        return np.nan
+    total = group["classifications"].fillna(0).sum()
+    return float(group["correct"].fillna(0).sum() / total) if total else np.nan
 
 
 def summarise(rows: list[dict[str, Any]], campaign: dict[str, Any]) -> pd.DataFrame:
@@ -52,6 +60,8 @@ def summarise(rows: list[dict[str, Any]], campaign: dict[str, Any]) -> pd.DataFr
                 "errors": int((group["status"] == "error").sum()),
                 "paper_success_rate": paper.get("success_rate", np.nan),
                 "paper_mean_time_s": paper.get("mean_time_s", np.nan),
+                "accuracy": classification_accuracy(group),
+                "paper_accuracy": paper.get("accuracy", np.nan),
             }
         )
     return pd.DataFrame.from_records(records, columns=SUMMARY_COLUMNS)

@@ -176,6 +176,14 @@ class Rig:
         self.data.ctrl[self._press] = -force_n
         return self._run(math.ceil(duration_s / self.dt), until=until)
 
+    def measure(self, window_s: float) -> np.ndarray:
+        """Mean of the wrist readings over the next `window_s` (the press and position held)."""
+        readings = []
+        for _ in range(max(1, round(window_s / self.sensor.period_s))):
+            self._run(self.sensor.every)
+            readings.append(self.reading)
+        return np.mean(readings, axis=0)
+
     def follow(self, path_m: np.ndarray, velocity_m_s: np.ndarray, until: Callable[[], bool] | None = None) -> bool:
         """Servo the tip along `path_m` (N, 2), one point per physics step, with velocity feed-forward.
 

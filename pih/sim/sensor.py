@@ -53,14 +53,20 @@ class WristSensor:
         self.offset = mean_reading.copy()
 
 
+def moments_at_tip(wrench: np.ndarray, *, lever_m: float) -> tuple[float, float]:
+    """M_x, M_y about the tip centre, from a reading taken `lever_m` above it: M_tip = M + (0, 0, L) × F.
+
+    In-plane (friction) forces act in the tip plane and so drop out: what is left is the normal load's moment.
+    """
+    fx, fy, _, mx, my, _ = wrench
+    return mx - lever_m * fy, my + lever_m * fx
+
+
 def contact_point(wrench: np.ndarray, *, lever_m: float) -> tuple[float, float]:
     """Centre of the contact load on the tip plane, from a reading taken `lever_m` above the tip.
 
-    The moment is first carried down to the tip centre (M_tip = M + (0, 0, L) × F); a vertical load F_z at
-    (c_x, c_y) on that plane then gives M_tip = (c_y F_z, −c_x F_z), so c = (−M_y, M_x) / F_z. This is the
-    paper's D = (M_y, M_x) / F_z (000, eqs. 2-3) with this sensor frame's signs.
+    A vertical load F_z at (c_x, c_y) on the tip plane gives M_tip = (c_y F_z, −c_x F_z), so
+    c = (−M_y, M_x) / F_z. This is the paper's D = (M_y, M_x) / F_z (000, eqs. 2-3) with this frame's signs.
     """
-    fx, fy, fz, mx, my, _ = wrench
-    mx_tip = mx - lever_m * fy
-    my_tip = my + lever_m * fx
-    return -my_tip / fz, mx_tip / fz
+    mx_tip, my_tip = moments_at_tip(wrench, lever_m=lever_m)
+    return -my_tip / wrench[2], mx_tip / wrench[2]

@@ -14,7 +14,7 @@ import numpy as np
 
 from pih.registry import Registry
 from pih.sim.rig import Rig
-from pih.spec import Strict
+from pih.spec import CampaignSpec, Strict
 
 
 class StrategyParams(Strict):
@@ -40,6 +40,10 @@ class Strategy(ABC):
     @classmethod
     def from_dict(cls, params: dict[str, Any]) -> Strategy:
         return cls(cls.Params.model_validate(params))
+
+    @classmethod  # noqa: B027 - an optional hook; most strategies need no check
+    def check_campaign(cls, params: StrategyParams, campaign: CampaignSpec) -> None:
+        """Raise InputError if the strategy cannot run in `campaign` (say, a model file it needs is missing)."""
 
     @abstractmethod
     def run(self, rig: Rig, rng: np.random.Generator) -> Outcome:

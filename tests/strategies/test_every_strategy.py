@@ -5,17 +5,25 @@ from __future__ import annotations
 import pytest
 
 from pih.campaign import plan, rows_equal_except_wall
-from pih.spec import StrategySpec, load_campaign
+from pih.spec import load_campaign
 from pih.strategies import STRATEGIES
 from pih.trial import run_trial
 from tests.conftest import small_campaign
 
 
+def strategy_setup(name: str, tiny_models) -> dict:
+    """Campaign overrides a strategy needs to run at all (its scene, its trained model)."""
+    if name == "position_vector":
+        _, _, models = tiny_models
+        params = {"classifier": str(models["ga"].path)}
+        return {"scenario": "keyed_60mm", "strategies": [{"name": name, "params": params}]}
+    return {"strategies": [{"name": name}]}
+
+
 @pytest.mark.parametrize("name", STRATEGIES.names())
-def test_strategy_runs_finite_and_reruns_identically(name: str, write_campaign) -> None:
-    spec = load_campaign(write_campaign(small_campaign(trials=1, reference=None, strategies=[{"name": name}])))
-    assert spec.strategies[0] == StrategySpec(name=name, params=spec.strategies[0].params)
-    task = plan(spec)[0]
+def test_strategy_runs_finite_and_reruns_identically(name: str, write_campaign, tiny_models) -> None:
+    data = small_campaign(trials=1, reference=None, **strategy_setup(name, tiny_models))
+    task = plan(load_campaign(write_campaign(data)))[0]
     first, second = run_trial(task), run_trial(task)
     assert first["status"] in ("ok", "invalid"), first["reason"]
     assert first["finite"]

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import mujoco
 from pydantic import Field, PositiveFloat, ValidationInfo, field_validator
@@ -10,7 +12,7 @@ from pydantic import Field, PositiveFloat, ValidationInfo, field_validator
 from pih.sim import carriage
 from pih.sim.physics import apply_options, set_contact
 from pih.sim.scenes import BuiltScene, Scene, SceneFacts
-from pih.spec import ScenarioSpec, Strict
+from pih.spec import PhysicsSpec, ScenarioSpec, Strict
 
 MM = 1e-3
 
@@ -61,6 +63,121 @@ def polygon_error(radius_m: float, boxes: int) -> float:
     return radius_m * (1.0 / math.cos(math.pi / boxes) - 1.0)
 
 
+@dataclass(frozen=True)
+class Slot:
+    """A rectangular gap cut into the plate along +x: the keyway (half-width and reach from the axis, m)."""
+
+    half_width_m: float
+    reach_m: float
+
+
+def build_round_scene(
+    scenario: ScenarioSpec,
+    g: RoundPegParams,
+    *,
+    slot: Slot | None = None,
+    add_to_peg: Callable[[mujoco.MjsBody], None] | None = None,
+) -> BuiltScene:
+    """Plate with a polygonal hole (and optional keyway slot), peg on the rig's carriage, compiled."""
+    physics = scenario.physics
+    margin = physics.margin_mm * MM
+    spec = mujoco.MjSpec()
+    spec.modelname = scenario.name
+    apply_options(spec, physics)
+
+    hole_r = g.hole_diameter_mm * MM / 2 + margin
+    boxes = max(g.min_boxes, boxes_for_polygon_error(hole_r, g.polygon_error_um * 1e-6))
+    _add_plate(spec, g, physics, hole_r=hole_r, boxes=boxes, margin=margin, slot=slot)
+
+    body = carriage.add_carriage(spec)
+    peg = body.add_body(name="peg")
+    peg.gravcomp = 1.0
+    length = g.peg_length_mm * MM
+    geom = peg.add_geom(
+        name="peg",
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        size=[g.peg_diameter_mm * MM / 2, length / 2, 0],
+        pos=[0, 0, length / 2],
+        density=g.peg_density_kg_m3,
+    )
+    set_contact(geom, physics, friction=g.friction)
+    if add_to_peg is not None:
+        add_to_peg(peg)
+    peg.add_site(name="tip", pos=[0, 0, 0])
+    carriage.add_wrist_sensor(spec, peg, pos=[0, 0, length])
+
+    model, gains = carriage.compile_with_drives(spec, scenario.rig)
+    facts = SceneFacts(
+        radial_clearance_m=(g.hole_diameter_mm - g.peg_diameter_mm) * MM / 2,
+        polygon_error_m=polygon_error(hole_r, boxes),
+        insertion_depth_m=g.insertion_depth_mm * MM,
+        surface_z_m=0.0,
+        sensor_height_m=length,
+    )
+    return BuiltScene(spec=spec, model=model, facts=facts, gains=gains)
+
+
+def _add_plate(
+    spec: mujoco.MjSpec,
+    g: RoundPegParams,
+    physics: PhysicsSpec,
+    *,
+    hole_r: float,
+    boxes: int,
+    margin: float,
+    slot: Slot | None,
+) -> None:
+    half_radial = g.ring_width_mm * MM / 2
+    outer_r = hole_r + 2 * half_radial
+    half_tangential = outer_r * math.tan(math.pi / boxes)  # overlap at the outer corners
+    half_thick = g.plate_thickness_mm * MM / 2
+    plate = spec.worldbody.add_body(name="plate")
+
+    def add_box(name: str, centre: tuple[float, float], half: tuple[float, float], angle: float) -> None:
+        geom = plate.add_geom(
+            name=name,
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[half[0], half[1], half_thick],
+            pos=[centre[0], centre[1], -half_thick],
+            quat=[math.cos(angle / 2), 0, 0, math.sin(angle / 2)],
+        )
+        set_contact(geom, physics, friction=g.friction, margin_m=margin)
+
+    for i in range(boxes):
+        angle = 2 * math.pi * i / boxes
+        centre = hole_r + half_radial
+        box = ((centre * math.cos(angle), centre * math.sin(angle)), (half_radial, half_tangential), angle)
+        if slot is None or not _overlaps_slot(*box, slot):
+            add_box(f"ring_{i}", *box)
+    if slot is not None:
+        # walls: their inner faces are the slot's sides, starting where those sides meet the bore
+        wall_from = math.sqrt(hole_r**2 - slot.half_width_m**2)
+        width = 5e-3  # reaches past the first remaining ring box; x >= wall_from, |y| >= w never enters the bore
+        for side, sign in (("left", 1), ("right", -1)):
+            centre = ((wall_from + outer_r) / 2, sign * (slot.half_width_m + width / 2))
+            add_box(f"keyway_{side}", centre, ((outer_r - wall_from) / 2, width / 2), 0.0)
+        bottom = ((slot.reach_m + outer_r) / 2, 0.0)
+        add_box("keyway_bottom", bottom, ((outer_r - slot.reach_m) / 2, slot.half_width_m + width), 0.0)
+
+
+def _overlaps_slot(centre: tuple[float, float], half: tuple[float, float], angle: float, slot: Slot) -> bool:
+    """Whether a rotated box's footprint meets the slot rectangle [0, reach] × [-w, w] (separating axes)."""
+    c, s = math.cos(angle), math.sin(angle)
+    box_axes = ((c, s), (-s, c))
+    box = [
+        (centre[0] + i * half[0] * c - j * half[1] * s, centre[1] + i * half[0] * s + j * half[1] * c)
+        for i in (-1, 1)
+        for j in (-1, 1)
+    ]
+    rect = [(x, y) for x in (0.0, slot.reach_m) for y in (-slot.half_width_m, slot.half_width_m)]
+    for axis in ((1.0, 0.0), (0.0, 1.0), *box_axes):
+        a = [p[0] * axis[0] + p[1] * axis[1] for p in box]
+        b = [p[0] * axis[0] + p[1] * axis[1] for p in rect]
+        if max(a) <= min(b) or max(b) <= min(a):
+            return False
+    return True
+
+
 class RoundPeg(Scene):
     """Cylindrical peg on the rig's carriage above a plate whose hole is a ring of boxes (MuJoCo is convex-only).
 
@@ -72,57 +189,4 @@ class RoundPeg(Scene):
     Params = RoundPegParams
 
     def build(self, scenario: ScenarioSpec) -> BuiltScene:
-        g = RoundPegParams.model_validate(scenario.geometry)
-        physics = scenario.physics
-        margin = physics.margin_mm * MM
-        spec = mujoco.MjSpec()
-        spec.modelname = scenario.name
-        apply_options(spec, physics)
-
-        hole_r = g.hole_diameter_mm * MM / 2 + margin
-        boxes = max(g.min_boxes, boxes_for_polygon_error(hole_r, g.polygon_error_um * 1e-6))
-        self._add_plate(spec, g, physics, hole_r=hole_r, boxes=boxes, margin=margin)
-
-        body = carriage.add_carriage(spec)
-        peg = body.add_body(name="peg")
-        peg.gravcomp = 1.0
-        length = g.peg_length_mm * MM
-        geom = peg.add_geom(
-            name="peg",
-            type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-            size=[g.peg_diameter_mm * MM / 2, length / 2, 0],
-            pos=[0, 0, length / 2],
-            density=g.peg_density_kg_m3,
-        )
-        set_contact(geom, physics, friction=g.friction)
-        peg.add_site(name="tip", pos=[0, 0, 0])
-        carriage.add_wrist_sensor(spec, peg, pos=[0, 0, length])
-
-        model, gains = carriage.compile_with_drives(spec, scenario.rig)
-        facts = SceneFacts(
-            radial_clearance_m=(g.hole_diameter_mm - g.peg_diameter_mm) * MM / 2,
-            polygon_error_m=polygon_error(hole_r, boxes),
-            insertion_depth_m=g.insertion_depth_mm * MM,
-            surface_z_m=0.0,
-            sensor_height_m=length,
-        )
-        return BuiltScene(spec=spec, model=model, facts=facts, gains=gains)
-
-    @staticmethod
-    def _add_plate(spec: mujoco.MjSpec, g: RoundPegParams, physics, *, hole_r: float, boxes: int, margin: float):
-        half_radial = g.ring_width_mm * MM / 2
-        outer_r = hole_r + 2 * half_radial
-        half_tangential = outer_r * math.tan(math.pi / boxes)  # overlap at the outer corners
-        half_thick = g.plate_thickness_mm * MM / 2
-        plate = spec.worldbody.add_body(name="plate")
-        for i in range(boxes):
-            angle = 2 * math.pi * i / boxes
-            centre = hole_r + half_radial
-            geom = plate.add_geom(
-                name=f"ring_{i}",
-                type=mujoco.mjtGeom.mjGEOM_BOX,
-                size=[half_radial, half_tangential, half_thick],
-                pos=[centre * math.cos(angle), centre * math.sin(angle), -half_thick],
-                quat=[math.cos(angle / 2), 0, 0, math.sin(angle / 2)],
-            )
-            set_contact(geom, physics, friction=g.friction, margin_m=margin)
+        return build_round_scene(scenario, RoundPegParams.model_validate(scenario.geometry))

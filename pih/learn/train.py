@@ -1,0 +1,102 @@
+"""`pih train`: dataset, three searches, three fitted models with their cards, and a comparison table."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from pih.campaign import code_version
+from pih.learn.artifact import save_model
+from pih.learn.config import TrainingSpec
+from pih.learn.dataset import collect_dataset, split
+from pih.learn.search import Fitness, SearchResult, ga_search, grid_search, pso_search, svm_pipeline
+from pih.spec import spec_hash
+
+METHOD_NAMES = {"ga": "GA-SVM", "pso": "PSO-SVM", "grid": "GS-SVM"}
+
+
+@dataclass
+class TrainedModel:
+    result: SearchResult
+    test_accuracy: float
+    path: Path
+
+
+def train_models(spec: TrainingSpec, *, out: Path, jobs: int, source: str) -> tuple[pd.DataFrame, list[TrainedModel]]:
+    """Build the dataset and every configured search's model into `out`; return the dataset and models."""
+    dataset = collect_dataset(spec, jobs=jobs)
+    out.mkdir(parents=True, exist_ok=True)
+    tmp = out / "dataset.csv.tmp"
+    dataset.to_csv(tmp, index=False)
+    os.replace(tmp, out / "dataset.csv")
+    train, test = split(dataset, spec.dataset)
+    X, y = train[spec.features].to_numpy(), train["label"].astype(str).to_numpy()
+    fitness = Fitness(X, y, folds=spec.cv_folds, seed=spec.seed, jobs=jobs)
+    results = []
+    if spec.searches.ga:
+        results.append(ga_search(fitness, spec.searches.ga, seed=spec.seed))
+    if spec.searches.pso:
+        results.append(pso_search(fitness, spec.searches.pso, seed=spec.seed))
+    if spec.searches.grid:
+        results.append(grid_search(fitness, spec.searches.grid))
+    models = []
+    for result in results:
+        model = svm_pipeline(result.C, result.gamma).fit(X, y)
+        accuracy = float((model.predict(test[spec.features].to_numpy()) == test["label"].astype(str)).mean())
+        path = out / f"{result.method}_svm.joblib"
+        save_model(path, model, _card(spec, result, accuracy, dataset, source))
+        models.append(TrainedModel(result, accuracy, path))
+    return dataset, models
+
+
+def _card(spec: TrainingSpec, result: SearchResult, test_accuracy: float, data: pd.DataFrame, source: str) -> dict:
+    return {
+        "method": result.method,
+        "training_config": source,
+        "training": spec.model_dump(mode="json"),
+        "scenario_hash": spec_hash(spec.scenario),
+        "domains": spec.domains.model_dump(mode="json"),
+        "measurement": spec.dataset.model_dump(mode="json"),
+        "features": list(spec.features),
+        "dataset": {
+            "seed": spec.seed,
+            "classes": int(data["label"].nunique()),
+            "samples_per_class": spec.dataset.samples_per_class,
+            "train_per_class": spec.dataset.train_per_class,
+            "test_per_class": spec.dataset.samples_per_class - spec.dataset.train_per_class,
+            "dropped_in": int((~data["touched"]).sum()),
+        },
+        "hyperparameters": {"C": result.C, "gamma": result.gamma},
+        "cv_folds": spec.cv_folds,
+        "cv_accuracy": result.cv_accuracy,
+        "test_accuracy": test_accuracy,
+        "evaluations": result.evaluations,
+        "code": code_version(),
+    }
+
+
+def comparison(spec: TrainingSpec, models: list[TrainedModel]) -> list[dict[str, Any]]:
+    """One row per method: ours beside the paper's (C, g, training accuracy, prediction accuracy)."""
+    rows = []
+    for m in models:
+        paper = spec.reference.get(m.result.method)
+        rows.append(
+            {
+                "method": METHOD_NAMES[m.result.method],
+                "C": m.result.C,
+                "gamma": m.result.gamma,
+                "cv_accuracy": m.result.cv_accuracy,
+                "test_accuracy": m.test_accuracy,
+                "evaluations": m.result.evaluations,
+                "paper_C": paper.C if paper else None,
+                "paper_gamma": paper.gamma if paper else None,
+                "paper_cv_accuracy": paper.cv_accuracy if paper else None,
+                "paper_test_accuracy": paper.test_accuracy if paper else None,
+                "model": str(m.path),
+            }
+        )
+    return rows

@@ -1,0 +1,93 @@
+"""Position-vector trajectory (paper 000, III-A.2): classify the deviation domain from the wrench, step, repeat."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+from pydantic import PositiveFloat, PositiveInt
+
+from pih.errors import InputError
+from pih.learn.artifact import how_to_train, load_model, read_card
+from pih.learn.config import DatasetSpec
+from pih.learn.domains import DomainSpec, domain_of, feed
+from pih.learn.protocol import feature_vector, press_and_measure
+from pih.sim.rig import Rig
+from pih.spec import CampaignSpec, spec_hash
+from pih.strategies import Outcome, Strategy, StrategyParams
+
+MM = 1e-3
+
+
+class PositionVectorParams(StrategyParams):
+    classifier: str
+    move_speed_mm_s: PositiveFloat = 2.0
+    drop_mm: PositiveFloat = 0.2
+    max_classifications: PositiveInt = 40
+    insert_timeout_s: PositiveFloat = 2.0
+
+
+class PositionVector(Strategy):
+    """Press, measure the wrench, let a trained classifier name the deviation domain, step by its feed.
+
+    Each step moves the peg by the domain's feed step (D_L, D_S, D_0) along its feed azimuth (δi, δj)
+    while pressing; the hole is found when the peg drops `drop_mm` (checked during every settle, window and
+    move), then the peg is pushed to depth. Randomised: the start (by the campaign) and the sensor noise.
+    Success (judged by the rig): tip below the insertion depth, within the clearance of the hole axis.
+    The row records every prediction beside the true domain (known in simulation) for the accuracy column.
+    The measurement protocol and domains are the classifier card's, so queries match training.
+    """
+
+    name = "position_vector"
+    Params = PositionVectorParams
+    params: PositionVectorParams
+
+    @classmethod
+    def check_campaign(cls, params: PositionVectorParams, campaign: CampaignSpec) -> None:
+        path = Path(params.classifier)
+        card = read_card(path, how_to_train=how_to_train(path))
+        if card["scenario_hash"] != spec_hash(campaign.scenario):
+            raise InputError(
+                f"classifier {path} was trained on scenario {card['training']['scenario']['name']!r} as it was "
+                f"then, not on this campaign's {campaign.scenario.name!r}; {how_to_train(path)}"
+            )
+
+    def run(self, rig: Rig, rng: np.random.Generator) -> Outcome:
+        p = self.params
+        card = read_card(Path(p.classifier), how_to_train=how_to_train(Path(p.classifier)))
+        model = load_model(p.classifier, card["sha256"])
+        domains = DomainSpec.model_validate(card["domains"])
+        protocol = DatasetSpec.model_validate(card["measurement"])
+
+        def caught() -> bool:
+            return rig.axial_travel() >= p.drop_mm * MM
+
+        predicted: list[str] = []
+        truth: list[str] = []
+        distances: list[float] = []
+        info = {"classifications": 0, "correct": 0, "predicted": predicted, "true": truth, "rho_mm": distances}
+        if rig.touch_down(protocol.press_n):
+            while True:
+                if len(predicted) >= p.max_classifications:
+                    return Outcome(False, f"no drop after {p.max_classifications} classifications", info)
+                wrench = press_and_measure(rig, protocol, until=caught)
+                if wrench is None:
+                    break
+                features = feature_vector(wrench, card["features"], lever_m=rig.facts.sensor_height_m)
+                label = str(model.predict(features)[0])
+                x, y = rig.true_offset()
+                predicted.append(label)
+                truth.append(domain_of(x / MM, y / MM, domains))  # ground truth, for the row's accuracy only
+                distances.append(math.hypot(x, y) / MM)
+                info.update(classifications=len(predicted), correct=sum(map(str.__eq__, predicted, truth)))
+                step, azimuth = feed(label, domains)
+                if step > 0:
+                    a = math.radians(azimuth)
+                    goal = rig.commanded_xy() + step * MM * np.array([math.cos(a), math.sin(a)])
+                    if rig.move_to(goal, p.move_speed_mm_s * MM, until=caught):
+                        break
+        info["found_at_s"] = rig.time
+        if not rig.insert(protocol.press_n, p.insert_timeout_s):
+            return Outcome(False, "peg dropped but did not reach the insertion depth", info)
+        return Outcome(True, "", info)

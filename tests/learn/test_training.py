@@ -1,0 +1,68 @@
+"""Dataset, searches and model artifacts, on the tiny training set shared by the test session."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pih.errors import InputError
+from pih.learn.artifact import read_card
+from pih.learn.dataset import SampleTask, collect_sample
+from pih.learn.domains import classes, domain_of
+from pih.learn.search import decode_bits
+
+
+def test_dataset_is_labelled_by_its_offsets(tiny_models) -> None:
+    spec, dataset, _ = tiny_models
+    assert len(dataset) == len(classes()) * spec.dataset.samples_per_class
+    for row in dataset.itertuples():
+        assert domain_of(row.x_mm, row.y_mm, spec.domains) == row.label
+    # beyond the clearance plus the polygon's 9 µm corner error, every peg rests on the face
+    pressed = dataset[np.hypot(dataset["x_mm"], dataset["y_mm"]) > 0.06]
+    assert pressed["fz"].between(9.5, 10.5).all(), "a settled press reads the commanded 10 N"
+    dropped = dataset[dataset["label"] == "coincidence"]
+    assert (~dropped["touched"]).all() and (dropped["fz"].abs() < 1.0).all(), "coincident pegs drop in"
+
+
+def test_a_sample_is_reproducible(tiny_models) -> None:
+    spec, dataset, _ = tiny_models
+    row = dataset.iloc[40]
+    task = SampleTask(str(row["label"]), int(row["index"]), int(row["seed"]), spec.scenario, spec.domains, spec.dataset)
+    again = collect_sample(task)
+    assert again["mx"] == row["mx"] and again["x_mm"] == row["x_mm"]
+
+
+def test_classifiers_beat_chance_by_far(tiny_models) -> None:
+    _, _, models = tiny_models
+    chance = 1 / len(classes())
+    for method, model in models.items():
+        card = json.loads(model.path.with_suffix(".json").read_text())
+        assert model.test_accuracy > 10 * chance, method  # 40 % against 4 %, with only 9 samples per class
+        assert 0 < card["hyperparameters"]["C"] <= 100 and 0 < card["hyperparameters"]["gamma"] <= 100
+        assert card["test_accuracy"] == model.test_accuracy
+        assert card["features"] == ["mx_tip", "my_tip"] and card["dataset"]["test_per_class"] == 3
+
+
+def test_binary_decoding_covers_the_papers_range() -> None:
+    assert decode_bits(np.zeros(20, bool)) == (100 / 1024, 100 / 1024)
+    assert decode_bits(np.ones(20, bool)) == (100.0, 100.0)
+
+
+def test_model_card_checks(tiny_models, tmp_path: Path) -> None:
+    _, _, models = tiny_models
+    model = tmp_path / "m.joblib"
+    shutil.copy(models["ga"].path, model)
+    how = "train it with: pih train x.yaml"
+    with pytest.raises(InputError, match="has no card"):
+        read_card(model, how_to_train=how)
+    shutil.copy(models["ga"].path.with_suffix(".json"), model.with_suffix(".json"))
+    assert read_card(model, how_to_train=how)["method"] == "ga"
+    model.write_bytes(model.read_bytes() + b"\0")
+    with pytest.raises(InputError, match=r"does not match its card.*train it with"):
+        read_card(model, how_to_train=how)
+    with pytest.raises(InputError, match="not found; train it with"):
+        read_card(tmp_path / "missing.joblib", how_to_train=how)
