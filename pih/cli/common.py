@@ -20,7 +20,7 @@ R = TypeVar("R")
 
 stdout = Console(highlight=False)
 if not stdout.is_terminal:
-    stdout.width = 160  # a piped or captured table keeps one line per strategy
+    stdout.width = 200  # a piped or captured table keeps one line per strategy
 stderr = Console(stderr=True, highlight=False)
 
 

@@ -29,10 +29,12 @@ def final_offset_figure(rows: list[dict[str, Any]], manifest: dict[str, Any], ta
         return None
     fig = Figure(figsize=(7, 3.5), layout="constrained")
     ax = fig.add_subplot()
-    for label, group in frame.groupby("strategy", sort=False):
+    order = [s["label"] for s in manifest["campaign"]["strategies"]]
+    for label in [x for x in order if x in set(frame["strategy"])]:
+        group = frame[frame["strategy"] == label]
         ok = group["success"].astype(bool)
-        ax.plot(group["trial"], group["final_offset_mm"], "o-", ms=3, lw=0.8, label=label)
-        ax.plot(group.loc[~ok, "trial"], group.loc[~ok, "final_offset_mm"], "rx", ms=6)
+        ax.plot(group["trial"], group["final_offset_mm"], "o", ms=4, label=label)
+        ax.plot(group.loc[~ok, "trial"], group.loc[~ok, "final_offset_mm"], "rx", ms=7)
     clearance = radial_clearance_mm(manifest)
     if clearance is not None:
         ax.axhline(clearance, color="k", ls="--", lw=0.8, label=f"radial clearance {clearance:g} mm")
