@@ -8,3 +8,5 @@ params:
   drop_mm: 0.2             # hole detected by the axial drop, as for the spiral
   max_classifications: 40  # not stated: ~10x the steps a 0.6 mm start needs; then the trial fails
   insert_timeout_s: 2.0
+  completion_force_n: 0.10     # paper 000, IV: hole finding complete at F <= 0.10 N ...
+  completion_moment_nm: 0.01   # ... and M <= 0.01 N·m (recorded in the row; success is the rig's depth test)

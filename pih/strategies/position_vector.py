@@ -26,6 +26,8 @@ class PositionVectorParams(StrategyParams):
     drop_mm: PositiveFloat = 0.2
     max_classifications: PositiveInt = 40
     insert_timeout_s: PositiveFloat = 2.0
+    completion_force_n: PositiveFloat = 0.10
+    completion_moment_nm: PositiveFloat = 0.01
 
 
 class PositionVector(Strategy):
@@ -33,7 +35,9 @@ class PositionVector(Strategy):
 
     Each step moves the peg by the domain's feed step (D_L, D_S, D_0) along its feed azimuth (δi, δj)
     while pressing; the hole is found when the peg drops `drop_mm` (checked during every settle, window and
-    move), then the peg is pushed to depth. Randomised: the start (by the campaign) and the sensor noise.
+    move), then the peg is pushed to depth. The row also says whether the reading at depth is under the
+    paper's completion thresholds (F ≤ 0.10 N, M ≤ 0.01 N·m), a criterion the paper uses and pih reports.
+    Randomised: the start (by the campaign) and the sensor noise.
     Success (judged by the rig): tip below the insertion depth, within the clearance of the hole axis.
     The row records every prediction beside the true domain (known in simulation) for the accuracy column.
     The measurement protocol and domains are the classifier card's, so queries match training.
@@ -88,6 +92,10 @@ class PositionVector(Strategy):
                     if rig.move_to(goal, p.move_speed_mm_s * MM, until=caught):
                         break
         info["found_at_s"] = rig.time
-        if not rig.insert(protocol.press_n, p.insert_timeout_s):
+        inserted = rig.insert(protocol.press_n, p.insert_timeout_s)
+        force, moment = (float(np.linalg.norm(part)) for part in np.split(rig.wrench(), 2))
+        info.update(completion_force_n=force, completion_moment_nm=moment)
+        info["completion_thresholds_met"] = force <= p.completion_force_n and moment <= p.completion_moment_nm
+        if not inserted:
             return Outcome(False, "peg dropped but did not reach the insertion depth", info)
         return Outcome(True, "", info)

@@ -66,3 +66,20 @@ def test_model_card_checks(tiny_models, tmp_path: Path) -> None:
         read_card(model, how_to_train=how)
     with pytest.raises(InputError, match="not found; train it with"):
         read_card(tmp_path / "missing.joblib", how_to_train=how)
+
+
+def test_searches_are_deterministic(tiny_models) -> None:
+    from pih.learn.config import GASearch, PSOSearch
+    from pih.learn.dataset import split
+    from pih.learn.search import Fitness, ga_search, pso_search
+
+    spec, dataset, _ = tiny_models
+    train, _ = split(dataset, spec.dataset)
+    X, y = train[spec.features].to_numpy(), train["label"].astype(str).to_numpy()
+    runs = []
+    for _ in range(2):
+        fitness = Fitness(X, y, folds=3, seed=1, jobs=1)
+        ga = ga_search(fitness, GASearch(population=6, generations=2, bits=6, patience=2), seed=4)
+        pso = pso_search(fitness, PSOSearch(population=4, iterations=2, patience=2), seed=4)
+        runs.append((ga.C, ga.gamma, ga.cv_accuracy, pso.C, pso.gamma, pso.cv_accuracy))
+    assert runs[0] == runs[1]
