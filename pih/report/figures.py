@@ -34,7 +34,7 @@ def final_offset_figure(rows: list[dict[str, Any]], manifest: dict[str, Any], ta
         group = frame[frame["strategy"] == label]
         ok = group["success"].astype(bool)
         ax.plot(group["trial"], group["final_offset_mm"], "o", ms=4, label=label)
-        ax.plot(group.loc[~ok, "trial"], group.loc[~ok, "final_offset_mm"], "rx", ms=7)
+        ax.plot(group.loc[~ok, "trial"], group.loc[~ok, "final_offset_mm"], "kx", ms=7)
     clearance = radial_clearance_mm(manifest)
     if clearance is not None:
         ax.axhline(clearance, color="k", ls="--", lw=0.8, label=f"radial clearance {clearance:g} mm")
