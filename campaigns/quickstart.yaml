@@ -1,4 +1,4 @@
-# A first real campaign: 12 trials of two spiral pitches on the 60 mm fit. About 20 s on 2 cores.
+# A first real campaign: 12 trials of two spiral pitches on the 60 mm fit. About 6 s on 2 cores.
 name: quickstart
 description: Archimedes spiral at two pitches, 60 mm peg in a 60.1 mm hole, 12 starts within 0.6 mm.
 seed: 7

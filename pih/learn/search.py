@@ -39,7 +39,7 @@ class SearchResult:
     C: float
     gamma: float
     cv_accuracy: float
-    evaluations: int
+    evaluations: int  # distinct (C, gamma) points this search evaluated
     history: list[float] = field(default_factory=list)  # best fitness after each generation / grid point
 
 
@@ -86,6 +86,7 @@ def _history(res) -> list[float]:
 
 def ga_search(fitness: Fitness, spec: GASearch, *, seed: int) -> SearchResult:
     """Binary coding, tournament selection, two-point crossover, bit-flip mutation (pymoo GA)."""
+    before = len(fitness.cache)
     problem = _SVMProblem(fitness, decode_bits, n_var=2 * spec.bits, xl=0, xu=1, vtype=bool)
     algorithm = GA(
         pop_size=spec.population,
@@ -96,12 +97,13 @@ def ga_search(fitness: Fitness, spec: GASearch, *, seed: int) -> SearchResult:
     )
     res = minimize(problem, algorithm, _termination(spec.generations, spec.patience), seed=seed, save_history=True)
     C, gamma = decode_bits(res.X)
-    return SearchResult("ga", C, gamma, fitness(C, gamma), len(fitness.cache), _history(res))
+    return SearchResult("ga", C, gamma, fitness(C, gamma), len(fitness.cache) - before, _history(res))
 
 
 def pso_search(fitness: Fitness, spec: PSOSearch, *, seed: int) -> SearchResult:
     """Particle swarm over the box [100/1024, 100]² (pymoo PSO with its adaptive inertia)."""
     low = UPPER / 1024
+    before = len(fitness.cache)
     problem = _SVMProblem(fitness, lambda x: (float(x[0]), float(x[1])), n_var=2, xl=low, xu=UPPER)
     res = minimize(
         problem,
@@ -111,7 +113,7 @@ def pso_search(fitness: Fitness, spec: PSOSearch, *, seed: int) -> SearchResult:
         save_history=True,
     )
     C, gamma = float(res.X[0]), float(res.X[1])
-    return SearchResult("pso", C, gamma, fitness(C, gamma), len(fitness.cache), _history(res))
+    return SearchResult("pso", C, gamma, fitness(C, gamma), len(fitness.cache) - before, _history(res))
 
 
 def grid_search(fitness: Fitness, spec: GridSearch) -> SearchResult:
