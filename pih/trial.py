@@ -71,7 +71,12 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
             rng=rng,
             trace=trace,
         )
-        rig.start(x_m=task.initial_error["x_mm"] * MM, y_m=task.initial_error["y_mm"] * MM)
+        rig.start(
+            x_m=task.initial_error["x_mm"] * MM,
+            y_m=task.initial_error["y_mm"] * MM,
+            tilt_azimuth_deg=task.initial_error.get("tilt_azimuth_deg", 0.0),
+            tilt_deg=task.initial_error.get("tilt_deg", 0.0),
+        )
         strategy = STRATEGIES.get(task.strategy.name).from_dict(task.strategy.params)
         outcome = strategy.run(rig, rng)
         reason, info = outcome.reason, outcome.info

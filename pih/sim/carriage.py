@@ -25,7 +25,14 @@ PRESS = "press_z"
 FT_SITE = "ft"
 FT_FORCE = "ft_force"
 FT_TORQUE = "ft_torque"
+TILT = {"x": "tilt_x", "y": "tilt_y"}
+TILT_SERVO = {"x": "servo_tilt_x", "y": "servo_tilt_y"}
+SPIN = "spin"
+SPIN_DRIVE = "drive_spin"
 CARRIAGE_MASS_KG = 0.5
+WRIST = "wrist"
+TILT_STIFFNESS_NM_PER_RAD = 2000.0  # a robot wrist holding its pose: stiff next to any flexible joint it carries
+SPIN_DAMPING_NMS_PER_RAD = 1.0  # the palm's speed loop; implicit in the integrator, so stiff is safe
 
 
 def add_carriage(spec: mujoco.MjSpec) -> mujoco.MjsBody:
@@ -37,6 +44,16 @@ def add_carriage(spec: mujoco.MjSpec) -> mujoco.MjsBody:
     )
     for name, axis in zip(SLIDES, ((1, 0, 0), (0, 1, 0), (0, 0, 1)), strict=True):
         body.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=list(axis))
+    return body
+
+
+def add_wrist(spec: mujoco.MjSpec, carriage: mujoco.MjsBody) -> mujoco.MjsBody:
+    """A wrist that tilts the tool about the carriage origin (the peg tip's mount): two position-held hinges."""
+    body = carriage.add_body(name=WRIST)
+    body.gravcomp = 1.0
+    body.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.005, 0, 0], contype=0, conaffinity=0, mass=0.1)
+    for axis, vector in (("x", (1, 0, 0)), ("y", (0, 1, 0))):
+        body.add_joint(name=TILT[axis], type=mujoco.mjtJoint.mjJNT_HINGE, axis=list(vector))
     return body
 
 
@@ -76,4 +93,14 @@ def compile_with_drives(spec: mujoco.MjSpec, rig: RigSpec) -> tuple[mujoco.MjMod
         kv=gains.axial_damping
     )
     spec.add_actuator(name=PRESS, target="z", trntype=mujoco.mjtTrn.mjTRN_JOINT).set_to_motor()
+    joints = {j.name for j in spec.joints}
+    if TILT["x"] in joints:
+        for axis in ("x", "y"):
+            actuator = spec.add_actuator(name=TILT_SERVO[axis], target=TILT[axis], trntype=mujoco.mjtTrn.mjTRN_JOINT)
+            actuator.set_to_position(kp=TILT_STIFFNESS_NM_PER_RAD, dampratio=1.0)
+    if SPIN in joints:
+        spec.add_actuator(name=SPIN_DRIVE, target=SPIN, trntype=mujoco.mjtTrn.mjTRN_JOINT).set_to_velocity(
+            kv=SPIN_DAMPING_NMS_PER_RAD
+        )
     return spec.compile(), gains
+

@@ -25,6 +25,12 @@ MM = 1e-3
 _FREE_FALL_MARGIN_M = 2e-3  # travel past the surface that means the peg went straight into the hole
 
 
+def tilt_angles(azimuth_deg: float, inclination_deg: float) -> tuple[float, float]:
+    """Wrist hinge angles (about x, about y) that lean the tool's top toward `azimuth_deg` (small angles)."""
+    a, i = math.radians(azimuth_deg), math.radians(inclination_deg)
+    return -i * math.sin(a), i * math.cos(a)
+
+
 class TrialStop(Exception):
     """The trial ends as a failure with this reason (budget, safety stop)."""
 
@@ -78,6 +84,12 @@ class Rig:
         self._servo = (m.actuator(carriage.SERVO["x"]).id, m.actuator(carriage.SERVO["y"]).id)
         self._feed = (m.actuator(carriage.FEED["x"]).id, m.actuator(carriage.FEED["y"]).id)
         self._press = m.actuator(carriage.PRESS).id
+        self._tip = m.site("tip").id
+        names = {m.actuator(i).name for i in range(m.nu)}
+        has_tilt = carriage.TILT_SERVO["x"] in names
+        self._tilt = tuple(m.actuator(carriage.TILT_SERVO[a]).id for a in "xy") if has_tilt else None
+        self._tilt_q = tuple(m.joint(carriage.TILT[a]).qposadr[0] for a in "xy") if has_tilt else None
+        self._spin = m.actuator(carriage.SPIN_DRIVE).id if carriage.SPIN_DRIVE in names else None
         force_adr, torque_adr = m.sensor(carriage.FT_FORCE).adr[0], m.sensor(carriage.FT_TORQUE).adr[0]
         self._ft_index = np.r_[force_adr : force_adr + 3, torque_adr : torque_adr + 3]
         self._diverged = self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC]
@@ -96,8 +108,12 @@ class Rig:
 
     # ------------------------------------------------------------------ setup
 
-    def start(self, *, x_m: float, y_m: float) -> None:
-        """Place the peg tip at (x, y), approach_gap above the surface, tare the sensor, start the clock."""
+    def start(self, *, x_m: float, y_m: float, tilt_azimuth_deg: float = 0.0, tilt_deg: float = 0.0) -> None:
+        """Place the peg tip at (x, y), approach_gap above the surface, tilted if asked; tare; start the clock.
+
+        A tilt leans the peg's top toward `tilt_azimuth_deg` by `tilt_deg`, about the tip (a cone with its apex
+        at the peg's base); it needs a scene with a wrist.
+        """
         d = self.data
         d.qpos[[self._qx, self._qy, self._qz]] = (
             x_m,
@@ -105,6 +121,10 @@ class Rig:
             self.facts.surface_z_m + self.spec.approach_gap_mm * MM,
         )
         self._set_xy(x_m, y_m)
+        if tilt_deg:
+            angles = tilt_angles(tilt_azimuth_deg, tilt_deg)
+            d.qpos[list(self._require_tilt())] = angles
+            d.ctrl[list(self._tilt)] = angles
         d.ctrl[self._press] = 0.0
         mujoco.mj_forward(self.model, d)
         samples = []
@@ -133,7 +153,8 @@ class Rig:
         return self.data.ctrl[list(self._servo)].copy()
 
     def tip_z(self) -> float:
-        return float(self.data.qpos[self._qz])
+        """Height of the peg tip (the centre of its end face) in the world."""
+        return float(self.data.site_xpos[self._tip, 2])
 
     def axial_travel(self) -> float:
         """How far (m) the tip has moved along the insertion axis since contact was made."""
@@ -205,6 +226,47 @@ class Rig:
         """Re-centre the plane servo on where the peg actually is, so a caught peg is not dragged on."""
         self._set_xy(self.data.qpos[self._qx], self.data.qpos[self._qy])
 
+    def spin(self, speed_rad_s: float, duration_s: float, until: Callable[[], bool] | None = None) -> bool:
+        """Turn the palm (and peg) about the peg axis at `speed_rad_s` (positive: counterclockwise seen from
+        above) for `duration_s`, then stop; True if `until` fired first."""
+        if self._spin is None:
+            raise RuntimeError(f"this scene has no rotating palm (no '{carriage.SPIN}' joint)")
+        self.data.ctrl[self._spin] = speed_rad_s
+        try:
+            return self._run(math.ceil(duration_s / self.dt), until=until)
+        finally:
+            self.data.ctrl[self._spin] = 0.0
+
+    def commanded_tilt(self) -> np.ndarray:
+        """The wrist's commanded tilt vector (rad): inclination times the unit vector of its azimuth."""
+        tx, ty = self.data.ctrl[list(self._require_tilt())]
+        return np.array([ty, -tx])
+
+    def tilt_to(self, tilt_vector_rad: np.ndarray, duration_s: float) -> None:
+        """Move the wrist linearly to a tilt vector (see commanded_tilt) over `duration_s`."""
+        actuators = self._require_tilt()
+        start = self.commanded_tilt()
+        steps = max(1, math.ceil(duration_s / self.dt))
+        ctrl = self.data.ctrl
+        for k in range(1, steps + 1):
+            vx, vy = start + (np.asarray(tilt_vector_rad) - start) * k / steps
+            ctrl[actuators[0]], ctrl[actuators[1]] = -vy, vx
+            self._run(1)
+
+    def retract(self, distance_m: float, force_n: float, timeout_s: float) -> bool:
+        """Pull the tool back along the insertion axis until the tip is `distance_m` above where it touched."""
+        reference = self.facts.surface_z_m if self.contact_z is None else self.contact_z
+        self.data.ctrl[self._press] = force_n
+        done = self._run(math.ceil(timeout_s / self.dt), until=lambda: self.tip_z() >= reference + distance_m)
+        self.data.ctrl[self._press] = 0.0
+        self.contact_z = None
+        return done
+
+    def _require_tilt(self) -> tuple[int, int]:
+        if self._tilt is None:
+            raise RuntimeError("this scene has no wrist to tilt (no 'tilt_x'/'tilt_y' joints)")
+        return self._tilt
+
     def insert(self, force_n: float, timeout_s: float) -> bool:
         """Press down with `force_n`, complying in the plane, until the tip is at the insertion depth."""
         self.comply()
@@ -215,8 +277,9 @@ class Rig:
     # ------------------------------------------------------------------ ground truth
 
     def true_offset(self) -> tuple[float, float]:
-        """The peg axis's true offset from the hole axis (m): for the success test and rows, not strategies."""
-        return float(self.data.qpos[self._qx]), float(self.data.qpos[self._qy])
+        """The peg tip's true offset from the hole axis (m): for the success test and rows, not strategies."""
+        x, y, _ = self.data.site_xpos[self._tip]
+        return float(x), float(y)
 
     def is_inserted(self) -> bool:
         """Success, defined once: tip below the insertion depth, within the clearance of the hole axis."""
@@ -301,7 +364,7 @@ class Rig:
                 [
                     self.time,
                     *d.ctrl[list(self._servo)],
-                    *d.qpos[[self._qx, self._qy, self._qz]],
+                    *d.site_xpos[self._tip],
                     *self.reading,
                 ]
             )
