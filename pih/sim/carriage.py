@@ -33,6 +33,7 @@ CARRIAGE_MASS_KG = 0.5
 WRIST = "wrist"
 TILT_STIFFNESS_NM_PER_RAD = 2000.0  # a robot wrist holding its pose: stiff next to any flexible joint it carries
 SPIN_DAMPING_NMS_PER_RAD = 1.0  # the palm's speed loop; implicit in the integrator, so stiff is safe
+SPIN_TORQUE_LIMIT_NM = 0.3  # a small gripper servo stalls here: a jammed peg is not wrenched at kN
 
 
 def add_carriage(spec: mujoco.MjSpec) -> mujoco.MjsBody:
@@ -99,8 +100,8 @@ def compile_with_drives(spec: mujoco.MjSpec, rig: RigSpec) -> tuple[mujoco.MjMod
             actuator = spec.add_actuator(name=TILT_SERVO[axis], target=TILT[axis], trntype=mujoco.mjtTrn.mjTRN_JOINT)
             actuator.set_to_position(kp=TILT_STIFFNESS_NM_PER_RAD, dampratio=1.0)
     if SPIN in joints:
-        spec.add_actuator(name=SPIN_DRIVE, target=SPIN, trntype=mujoco.mjtTrn.mjTRN_JOINT).set_to_velocity(
-            kv=SPIN_DAMPING_NMS_PER_RAD
-        )
+        drive = spec.add_actuator(name=SPIN_DRIVE, target=SPIN, trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        drive.set_to_velocity(kv=SPIN_DAMPING_NMS_PER_RAD)
+        drive.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+        drive.forcerange = [-SPIN_TORQUE_LIMIT_NM, SPIN_TORQUE_LIMIT_NM]
     return spec.compile(), gains
-

@@ -31,6 +31,20 @@ def tilt_angles(azimuth_deg: float, inclination_deg: float) -> tuple[float, floa
     return -i * math.sin(a), i * math.cos(a)
 
 
+def _uncompensated_weight_z(model: mujoco.MjModel) -> float:
+    """Axial force (N, up) the press motor adds so the robot holds height: the weight of what the carriage
+    carries without gravity compensation (a tool beyond a flexible joint); zero for a rigid, compensated tool."""
+    root = model.body(carriage.CARRIAGE).id
+    weight = 0.0
+    for body in range(model.nbody):
+        ancestor = body
+        while ancestor not in (0, root):
+            ancestor = model.body_parentid[ancestor]
+        if ancestor == root:
+            weight += model.body_mass[body] * (1.0 - model.body_gravcomp[body]) * -model.opt.gravity[2]
+    return weight
+
+
 class TrialStop(Exception):
     """The trial ends as a failure with this reason (budget, safety stop)."""
 
@@ -90,6 +104,7 @@ class Rig:
         self._tilt = tuple(m.actuator(carriage.TILT_SERVO[a]).id for a in "xy") if has_tilt else None
         self._tilt_q = tuple(m.joint(carriage.TILT[a]).qposadr[0] for a in "xy") if has_tilt else None
         self._spin = m.actuator(carriage.SPIN_DRIVE).id if carriage.SPIN_DRIVE in names else None
+        self._hold_z = _uncompensated_weight_z(m)
         force_adr, torque_adr = m.sensor(carriage.FT_FORCE).adr[0], m.sensor(carriage.FT_TORQUE).adr[0]
         self._ft_index = np.r_[force_adr : force_adr + 3, torque_adr : torque_adr + 3]
         self._diverged = self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC]
@@ -123,9 +138,9 @@ class Rig:
         self._set_xy(x_m, y_m)
         if tilt_deg:
             angles = tilt_angles(tilt_azimuth_deg, tilt_deg)
-            d.qpos[list(self._require_tilt())] = angles
-            d.ctrl[list(self._tilt)] = angles
-        d.ctrl[self._press] = 0.0
+            d.ctrl[list(self._require_tilt())] = angles
+            d.qpos[list(self._tilt_q)] = angles
+        self._set_press(0.0)
         mujoco.mj_forward(self.model, d)
         samples = []
         for _ in range(self.sensor.tare_samples * self.sensor.every):
@@ -174,7 +189,7 @@ class Rig:
     def touch_down(self, force_n: float) -> bool:
         """Approach at the touch force until contact, then ramp to `force_n`; False if the peg fell in."""
         touch = self.spec.touch_force_n
-        self.data.ctrl[self._press] = -touch
+        self._set_press(touch)
         speed = touch / self.spec.axial_damping_n_s_per_m
         travel = self.spec.approach_gap_mm * MM + _FREE_FALL_MARGIN_M
         steps = math.ceil(3 * travel / speed / self.dt)
@@ -188,13 +203,13 @@ class Rig:
 
     def ramp_press(self, force_n: float) -> None:
         """Ramp the axial press linearly from its present value to `force_n` over the rig's ramp time."""
-        start = -self.data.ctrl[self._press]
+        start = self.press_force()
         steps = max(1, math.ceil(self.spec.press_ramp_s / self.dt))
         self._run(steps, force=np.linspace(start, force_n, steps + 1)[1:])
 
     def press(self, force_n: float, duration_s: float, until: Callable[[], bool] | None = None) -> bool:
         """Hold the plane position and press with `force_n` for `duration_s`; True if `until` fired."""
-        self.data.ctrl[self._press] = -force_n
+        self._set_press(force_n)
         return self._run(math.ceil(duration_s / self.dt), until=until)
 
     def measure(self, window_s: float) -> np.ndarray:
@@ -256,9 +271,9 @@ class Rig:
     def retract(self, distance_m: float, force_n: float, timeout_s: float) -> bool:
         """Pull the tool back along the insertion axis until the tip is `distance_m` above where it touched."""
         reference = self.facts.surface_z_m if self.contact_z is None else self.contact_z
-        self.data.ctrl[self._press] = force_n
+        self._set_press(-force_n)
         done = self._run(math.ceil(timeout_s / self.dt), until=lambda: self.tip_z() >= reference + distance_m)
-        self.data.ctrl[self._press] = 0.0
+        self._set_press(0.0)
         self.contact_z = None
         return done
 
@@ -270,7 +285,7 @@ class Rig:
     def insert(self, force_n: float, timeout_s: float) -> bool:
         """Press down with `force_n`, complying in the plane, until the tip is at the insertion depth."""
         self.comply()
-        self.data.ctrl[self._press] = -force_n
+        self._set_press(force_n)
         target = self.facts.surface_z_m - self.facts.insertion_depth_m
         return self._run(math.ceil(timeout_s / self.dt), until=lambda: self.tip_z() <= target)
 
@@ -289,6 +304,13 @@ class Rig:
         )
 
     # ------------------------------------------------------------------ stepping
+
+    def press_force(self) -> float:
+        """The axial force (N, toward the surface) the rig is commanding beyond holding the tool's weight."""
+        return self._hold_z - float(self.data.ctrl[self._press])
+
+    def _set_press(self, force_n: float) -> None:
+        self.data.ctrl[self._press] = self._hold_z - force_n
 
     def _set_xy(self, x_m: float, y_m: float) -> None:
         ctrl = self.data.ctrl
@@ -313,7 +335,7 @@ class Rig:
                 ctrl[sx], ctrl[sy] = path[k]
                 ctrl[fx], ctrl[fy] = velocity[k]
             if force is not None:
-                ctrl[press] = -force[k]
+                ctrl[press] = self._hold_z - force[k]
             self._step()
             if until is not None and until():
                 if path is not None:

@@ -87,7 +87,7 @@ def build_round_scene(
 
     hole_r = g.hole_diameter_mm * MM / 2 + margin
     boxes = max(g.min_boxes, boxes_for_polygon_error(hole_r, g.polygon_error_um * 1e-6))
-    _add_plate(spec, g, physics, hole_r=hole_r, boxes=boxes, margin=margin, slot=slot)
+    add_plate(spec, g, physics, hole_r=hole_r, boxes=boxes, margin=margin, slot=slot)
 
     body = carriage.add_carriage(spec)
     peg = body.add_body(name="peg")
@@ -117,7 +117,7 @@ def build_round_scene(
     return BuiltScene(spec=spec, model=model, facts=facts, gains=gains)
 
 
-def _add_plate(
+def add_plate(
     spec: mujoco.MjSpec,
     g: RoundPegParams,
     physics: PhysicsSpec,
@@ -126,7 +126,12 @@ def _add_plate(
     boxes: int,
     margin: float,
     slot: Slot | None,
+    contact: Callable[[mujoco.MjsGeom, float], None] | None = None,
 ) -> None:
+    """The plate: a ring of boxes whose inner faces form the hole polygon, less any keyway slot.
+
+    `contact` sets a geom's contact parameters (default: the preset's, with the scene's friction).
+    """
     half_radial = g.ring_width_mm * MM / 2
     outer_r = hole_r + 2 * half_radial
     half_tangential = outer_r * math.tan(math.pi / boxes)  # overlap at the outer corners
@@ -141,7 +146,10 @@ def _add_plate(
             pos=[centre[0], centre[1], -half_thick],
             quat=[math.cos(angle / 2), 0, 0, math.sin(angle / 2)],
         )
-        set_contact(geom, physics, friction=g.friction, margin_m=margin)
+        if contact is None:
+            set_contact(geom, physics, friction=g.friction, margin_m=margin)
+        else:
+            contact(geom, margin)
 
     for i in range(boxes):
         angle = 2 * math.pi * i / boxes

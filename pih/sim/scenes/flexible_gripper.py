@@ -1,0 +1,132 @@
+"""The CaR paper's gripper (paper 001, II-A): a peg held through a 6-DOF flexible joint and a rotating palm.
+
+Chain from the robot: carriage (x, y, z) → wrist (tilt about the peg tip) → F/T sensor → 95.7 mm → flexible
+joint (six spring-damper joints with the paper's stiffness K) → 55.7 mm → palm (turns without limit about
+the peg axis) → peg. The sensor is on the robot side of the flexible joint, so it feels the joint's load.
+Everything beyond the joint keeps its weight (it loads the joint: the vertical and horizontal set-ups differ
+there); the robot side is gravity-compensated.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Literal
+
+import mujoco
+import numpy as np
+from pydantic import Field, PositiveFloat
+
+from pih.sim import carriage
+from pih.sim.physics import apply_options, set_contact
+from pih.sim.scenes import BuiltScene, Scene, SceneFacts
+from pih.sim.scenes.round_peg import RoundPegParams, add_plate, boxes_for_polygon_error, polygon_error
+from pih.spec import ScenarioSpec
+
+MM = 1e-3
+FLEX_JOINTS = ("flex_x", "flex_y", "flex_z", "flex_rx", "flex_ry", "flex_rz")
+GRAVITY = {"vertical": (0.0, 0.0, -9.81), "horizontal": (0.0, -9.81, 0.0)}
+
+
+class FlexibleGripperParams(RoundPegParams):
+    peg_diameter_mm: PositiveFloat = 16.0
+    hole_diameter_mm: PositiveFloat = 16.1
+    peg_length_mm: PositiveFloat = 50.0
+    ring_width_mm: PositiveFloat = 15.0
+    insertion_depth_mm: PositiveFloat = 5.0
+    hole: bool = True
+    orientation: Literal["vertical", "horizontal"] = "vertical"
+    condim: Literal[3, 4, 6] = 3
+    torsional_friction_m: float = Field(default=0.0, ge=0)
+    stiffness_n_per_mm: tuple[PositiveFloat, PositiveFloat, PositiveFloat] = (3.62, 0.828, 7.15)
+    stiffness_nm_per_rad: tuple[PositiveFloat, PositiveFloat, PositiveFloat] = (1.84, 6.00, 3.41)
+    joint_damping_ratio: PositiveFloat = 0.2
+    sensor_to_joint_mm: PositiveFloat = 95.7
+    joint_to_palm_mm: PositiveFloat = 55.7
+    actuator_mass_kg: PositiveFloat = 0.3
+
+
+class FlexibleGripper(Scene):
+    """16 mm peg on the flexible-joint gripper over a plate with a 16.1 mm hole (or a flat floor).
+
+    `orientation: horizontal` turns gravity across the insertion axis (the hole's axis stays the model's z).
+    """
+
+    name = "flexible_gripper"
+    Params = FlexibleGripperParams
+    supports_orientation_error = True
+
+    def build(self, scenario: ScenarioSpec) -> BuiltScene:
+        g = FlexibleGripperParams.model_validate(scenario.geometry)
+        physics = scenario.physics
+        margin = physics.margin_mm * MM
+        spec = mujoco.MjSpec()
+        spec.modelname = scenario.name
+        apply_options(spec, physics)
+        spec.option.gravity = list(GRAVITY[g.orientation])
+
+        def contact(geom: mujoco.MjsGeom, margin_m: float = 0.0) -> None:
+            set_contact(geom, physics, friction=g.friction, margin_m=margin_m)
+            geom.condim = g.condim
+            geom.friction = [g.friction, g.torsional_friction_m, 0.0001]
+
+        hole_r = g.hole_diameter_mm * MM / 2 + margin
+        boxes = max(g.min_boxes, boxes_for_polygon_error(hole_r, g.polygon_error_um * 1e-6))
+        if g.hole:
+            add_plate(spec, g, physics, hole_r=hole_r, boxes=boxes, margin=margin, slot=None, contact=contact)
+        else:
+            floor = spec.worldbody.add_body(name="plate")
+            half = g.ring_width_mm * MM * 4
+            contact(floor.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_BOX, size=[half, half, 0.01],
+                                   pos=[0, 0, -0.01]), margin)  # fmt: skip
+
+        length = g.peg_length_mm * MM
+        palm_z = length
+        joint_z = palm_z + g.joint_to_palm_mm * MM
+        sensor_z = joint_z + g.sensor_to_joint_mm * MM
+        wrist = carriage.add_wrist(spec, carriage.add_carriage(spec))
+        sensor = wrist.add_body(name="sensor", pos=[0, 0, sensor_z])
+        sensor.gravcomp = 1.0
+        sensor.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.005, 0, 0], contype=0, conaffinity=0, mass=0.05)
+        carriage.add_wrist_sensor(spec, sensor, pos=[0, 0, 0])
+
+        gripper = sensor.add_body(name="gripper", pos=[0, 0, joint_z - sensor_z])
+        gripper.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.02, 0.02, 0.015], contype=0, conaffinity=0,
+                         mass=g.actuator_mass_kg)  # fmt: skip
+        stiffness = [k * 1e3 for k in g.stiffness_n_per_mm] + list(g.stiffness_nm_per_rad)
+        kinds = [mujoco.mjtJoint.mjJNT_SLIDE] * 3 + [mujoco.mjtJoint.mjJNT_HINGE] * 3
+        for name, kind, axis, k in zip(FLEX_JOINTS, kinds, np.vstack([np.eye(3), np.eye(3)]), stiffness, strict=True):
+            joint = gripper.add_joint(name=name, type=kind, axis=list(axis))
+            joint.stiffness = [k, 0, 0]
+
+        palm = gripper.add_body(name="palm", pos=[0, 0, palm_z - joint_z])
+        palm.add_joint(name=carriage.SPIN, type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+        palm.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.012, 0.005, 0], pos=[0, 0, 0.005],
+                      contype=0, conaffinity=0, mass=0.05)  # fmt: skip
+        peg = palm.add_geom(name="peg", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                            size=[g.peg_diameter_mm * MM / 2, length / 2, 0], pos=[0, 0, -length / 2],
+                            density=g.peg_density_kg_m3)  # fmt: skip
+        contact(peg)
+        palm.add_site(name="tip", pos=[0, 0, -length])
+        _set_joint_damping(spec, stiffness, g.joint_damping_ratio)
+
+        model, gains = carriage.compile_with_drives(spec, scenario.rig)
+        facts = SceneFacts(
+            radial_clearance_m=(g.hole_diameter_mm - g.peg_diameter_mm) * MM / 2,
+            polygon_error_m=polygon_error(hole_r, boxes),
+            insertion_depth_m=g.insertion_depth_mm * MM,
+            surface_z_m=0.0,
+            sensor_height_m=sensor_z,
+        )
+        return BuiltScene(spec=spec, model=model, facts=facts, gains=gains)
+
+
+def _set_joint_damping(spec: mujoco.MjSpec, stiffness: list[float], ratio: float) -> None:
+    """Damping c = 2ζ√(k·M) per flexible joint, M the joint's own diagonal of the mass matrix at rest."""
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    full = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, full)
+    for name, k in zip(FLEX_JOINTS, stiffness, strict=True):
+        dof = model.joint(name).dofadr[0]
+        next(j for j in spec.joints if j.name == name).damping = [2 * ratio * math.sqrt(k * full[dof, dof]), 0, 0]

@@ -1,0 +1,68 @@
+"""Flexible-joint gripper scene: the joint's static stiffness is the paper's K; an aligned peg goes in."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from pih.sim.rig import Rig
+from pih.sim.scenes.flexible_gripper import FLEX_JOINTS
+from pih.spec import LimitsSpec, load_campaign
+from pih.trial import scene_for
+from tests.conftest import small_campaign
+
+K = (3.62e3, 0.828e3, 7.15e3, 1.84, 6.00, 3.41)  # paper 001, II-A, in N/m and N·m/rad
+
+
+@pytest.fixture(scope="module")
+def scenario(tmp_path_factory):
+    path = tmp_path_factory.mktemp("car") / "c.yaml"
+    import yaml
+
+    path.write_text(yaml.safe_dump(small_campaign(scenario="car_16mm", reference=None)))
+    return load_campaign(path).scenario
+
+
+@pytest.mark.parametrize("axis", range(6))
+def test_static_stiffness_matches_k(scenario, axis: int) -> None:
+    """A known load on the joint (force at it, or torque about it), no gravity: deflection = load / k."""
+    model = scene_for(scenario).model
+    data = mujoco.MjData(model)
+    model_gravity = model.opt.gravity.copy()
+    model.opt.gravity[:] = 0.0
+    try:
+        load = 0.5 if axis < 3 else 0.02  # N or N·m: small deflections, well inside the linear range
+        wrench = np.zeros(6)
+        wrench[axis] = load
+        data.xfrc_applied[model.body("gripper").id] = wrench
+        data.qpos[model.joint("z").qposadr[0]] = 0.02  # well clear of the plate
+        mujoco.mj_forward(model, data)
+        for _ in range(4000):  # 4 s: many periods of the slowest mode at ζ = 0.2
+            mujoco.mj_step(model, data)
+        deflection = data.qpos[model.joint(FLEX_JOINTS[axis]).qposadr[0]]
+        assert deflection == pytest.approx(load / K[axis], rel=0.02)
+        others = [data.qpos[model.joint(n).qposadr[0]] for i, n in enumerate(FLEX_JOINTS) if i != axis]
+        assert max(map(abs, others)) < 0.05 * abs(deflection) + 1e-9
+    finally:
+        model.opt.gravity[:] = model_gravity
+
+
+def test_aligned_peg_goes_straight_in(scenario) -> None:
+    rig = Rig(scene_for(scenario), rig=scenario.rig, sensor=scenario.sensor, limits=LimitsSpec(time_budget_s=5),
+              rng=np.random.default_rng(0))  # fmt: skip
+    rig.start(x_m=0.0, y_m=0.0)
+    rig.touch_down(10.0)
+    assert rig.insert(10.0, timeout_s=2.0)
+    assert rig.is_inserted() and rig.max_penetration_m < 0.2 * rig.facts.radial_clearance_m
+
+
+def test_tilt_leans_the_peg_about_its_tip(scenario) -> None:
+    rig = Rig(scene_for(scenario), rig=scenario.rig, sensor=scenario.sensor, limits=LimitsSpec(time_budget_s=5),
+              rng=np.random.default_rng(0))  # fmt: skip
+    rig.start(x_m=0.0, y_m=0.0, tilt_azimuth_deg=90.0, tilt_deg=5.0)
+    sensor = rig.data.xpos[rig.model.body("sensor").id]  # robot side of the flexible joint: exactly as commanded
+    assert np.degrees(np.arctan2(sensor[1], sensor[2])) == pytest.approx(5.0, abs=0.05), "top leans toward +y"
+    # the pivot is the tip: it stays put but for the joint's sag under the leaning weight (0.37 N on 0.83 N/mm)
+    assert abs(rig.true_offset()[1]) < 1.0e-3
+    np.testing.assert_allclose(rig.commanded_tilt(), [0.0, np.radians(5.0)], atol=1e-9)
