@@ -79,6 +79,7 @@ class RigSpec(Strict):
     approach_gap_mm: PositiveFloat = 0.5
     touch_force_n: PositiveFloat = 2.0
     press_ramp_s: PositiveFloat = 0.1
+    spin_ramp_s: PositiveFloat = 0.2
     max_penetration_fraction: Annotated[float, Field(gt=0, le=1)] = 0.2
 
 

@@ -3,7 +3,10 @@
 name: car_16mm
 scene: flexible_gripper
 description: 16 mm peg through a 6-DOF flexible joint into a 16.1 mm hole (0.1 mm clearance), vertical.
-physics: default
+physics:                         # the tool beyond the joint weighs 0.43 kg, not the 2.7 kg of the 60 mm peg:
+  from: default                  # MuJoCo's soft contacts scale with the moving mass, so at the default 2 ms
+  timestep_s: 0.0005             # time constant a 10 N edge load sank 50-70 µm while spinning; 0.5 ms steps
+  solref: [0.001, 1.0]           # allow a 1 ms time constant, 4x stiffer: 8-25 µm (see the issue note)
 geometry:
   peg_diameter_mm: 16.0          # paper 001, III-C
   hole_diameter_mm: 16.1         # paper 001, III-C: 0.1 mm clearance
@@ -31,6 +34,8 @@ rig:
   approach_gap_mm: 2.0           # clears the 0.6 mm sag of the joint and the 0.7 mm drop of a 5° tilted rim
   touch_force_n: 2.0
   press_ramp_s: 0.2              # the soft joint (7.15 N/mm axially) needs a slower ramp than a rigid wrist
+  spin_ramp_s: 0.2               # not stated: the palm servo reaches speed in 0.2 s; a step in speed kicked the
+                                 # peg off the plate through the joint's soft torsion (3.41 N·m/rad)
   max_penetration_fraction: 0.2
 sensor:
   sample_period_s: 0.01          # paper 001, III: the Leptrino sensor samples every 10 ms

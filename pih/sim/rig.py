@@ -246,9 +246,14 @@ class Rig:
         above) for `duration_s`, then stop; True if `until` fired first."""
         if self._spin is None:
             raise RuntimeError(f"this scene has no rotating palm (no '{carriage.SPIN}' joint)")
-        self.data.ctrl[self._spin] = speed_rad_s
+        steps = math.ceil(duration_s / self.dt)
+        ramp = min(steps, max(1, math.ceil(self.spec.spin_ramp_s / self.dt)))
         try:
-            return self._run(math.ceil(duration_s / self.dt), until=until)
+            for k in range(1, ramp + 1):  # a servo accelerates; a step in speed would kick the soft joint
+                self.data.ctrl[self._spin] = speed_rad_s * k / ramp
+                if self._run(1, until=until):
+                    return True
+            return self._run(steps - ramp, until=until)
         finally:
             self.data.ctrl[self._spin] = 0.0
 
