@@ -32,7 +32,9 @@ SPIN_DRIVE = "drive_spin"
 CARRIAGE_MASS_KG = 0.5
 WRIST = "wrist"
 TILT_STIFFNESS_NM_PER_RAD = 2000.0  # a robot wrist holding its pose: stiff next to any flexible joint it carries
-SPIN_DAMPING_NMS_PER_RAD = 1.0  # the palm's speed loop; implicit in the integrator, so stiff is safe
+SPIN_DAMPING_NMS_PER_RAD = 0.2  # the palm's speed loop: with the rotor's inertia, a 1 ms time constant
+SPIN_ARMATURE_KG_M2 = 2e-4  # a geared servo's rotor inertia seen at the palm (gear² × rotor): it, not the
+# 6e-6 kg·m² peg, sets how the palm answers a torque; without it the speed loop chattered the contact
 SPIN_TORQUE_LIMIT_NM = 0.3  # a small gripper servo stalls here: a jammed peg is not wrenched at kN
 
 

@@ -99,7 +99,8 @@ class FlexibleGripper(Scene):
             joint.stiffness = [k, 0, 0]
 
         palm = gripper.add_body(name="palm", pos=[0, 0, palm_z - joint_z])
-        palm.add_joint(name=carriage.SPIN, type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+        spin = palm.add_joint(name=carriage.SPIN, type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+        spin.armature = carriage.SPIN_ARMATURE_KG_M2
         palm.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.012, 0.005, 0], pos=[0, 0, 0.005],
                       contype=0, conaffinity=0, mass=0.05)  # fmt: skip
         peg = palm.add_geom(name="peg", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
