@@ -3,10 +3,10 @@
 name: car_16mm
 scene: flexible_gripper
 description: 16 mm peg through a 6-DOF flexible joint into a 16.1 mm hole (0.1 mm clearance), vertical.
-physics:                         # the tool beyond the joint weighs 0.43 kg, not the 2.7 kg of the 60 mm peg:
-  from: default                  # MuJoCo's soft contacts scale with the moving mass, so at the default 2 ms
-  timestep_s: 0.0005             # time constant a 10 N edge load sank 50-70 µm while spinning; 0.5 ms steps
-  solref: [0.001, 1.0]           # allow a 1 ms time constant, 4x stiffer: 8-25 µm (see the issue note)
+physics:                         # the tool beyond the joint weighs 0.43 kg, not the 2.7 kg of the 60 mm peg, and
+  from: default                  # presses on one edge point: MuJoCo's soft contact sank 50-70 µm at the default
+  timestep_s: 0.00025            # 2 ms time constant. 0.25 ms steps allow a 0.5 ms constant, 16x stiffer, which
+  solref: [0.0005, 1.0]          # halves it: 5-35 µm while turning, still over 10 µm in half the trials (issue note)
 geometry:
   peg_diameter_mm: 16.0          # paper 001, III-C
   hole_diameter_mm: 16.1         # paper 001, III-C: 0.1 mm clearance

@@ -1,0 +1,17 @@
+# Contact and Rotation with orientation correction, as run in paper 001, III-C.
+name: car
+label: CaR
+params:
+  press_n: 10.0            # paper 001, III-C: contact force f_z = 10 N
+  free_band_n: 1.0         # paper 001, III-C: inserted when the axial reading is within 1 N of f_free
+  spin_speed_deg_s: 180.0  # not stated: half a turn a second keeps the rotational force f_r (eq. 3) below
+                           # the static friction at 10 N, so the peg walks about its contact (eq. 6)
+  spin_turn_deg: 360.0     # not stated: one full turn each way sweeps every azimuth of the contact
+  estimate_after_s: 0.1    # paper 001, III-C: moments at contact and 0.1 s after rotation starts
+  correction_deg: 3.0      # paper 001, III-C
+  max_corrections: 2       # paper 001, III-C: three CaR attempts at most
+  retract_mm: 2.0          # not stated: clears the 0.7 mm drop of a 5° rim and the joint's sag
+  retract_force_n: 5.0     # not stated: a gentle pull-back
+  tilt_time_s: 0.3         # not stated: robot reorientation time for a few degrees
+  drop_mm: 0.5             # the tip must have gone 0.5 mm below where it touched: in, not slipped aside
+  insert_timeout_s: 2.0

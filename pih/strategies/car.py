@@ -1,0 +1,97 @@
+"""Contact and Rotation (CaR) with orientation correction (paper 001, II and III-C)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from pydantic import Field, NonNegativeInt, PositiveFloat
+
+from pih.sim.rig import Rig
+from pih.strategies import Outcome, Strategy, StrategyParams
+
+MM = 1e-3
+
+
+class CaRParams(StrategyParams):
+    press_n: PositiveFloat = 10.0
+    free_band_n: PositiveFloat = 1.0
+    spin_speed_deg_s: PositiveFloat = 180.0
+    spin_turn_deg: PositiveFloat = 360.0
+    estimate_after_s: PositiveFloat = 0.1
+    correction_deg: float = Field(default=3.0, ge=0)
+    max_corrections: NonNegativeInt = 2
+    retract_mm: PositiveFloat = 2.0
+    retract_force_n: PositiveFloat = 5.0
+    tilt_time_s: PositiveFloat = 0.3
+    drop_mm: PositiveFloat = 0.5
+    insert_timeout_s: PositiveFloat = 2.0
+
+
+def contact_direction(moment_before: np.ndarray, moment_after: np.ndarray) -> np.ndarray:
+    """Unit vector toward the contact, from (M_x, M_y) at contact and shortly into a counterclockwise turn.
+
+    The paper's simplified estimate: the peg's movement is read from the change in the wrist moments (a
+    lateral load F on the tool at lever h reads as M = (h F_y, −h F_x), so the movement is along
+    (−ΔM_y, ΔM_x)), and while turning counterclockwise the contact lies on the left of that movement.
+    """
+    change = np.asarray(moment_after) - np.asarray(moment_before)
+    movement = np.array([-change[1], change[0]])
+    left = np.array([-movement[1], movement[0]])
+    norm = np.linalg.norm(left)
+    return left / norm if norm > 0 else left
+
+
+class CaR(Strategy):
+    """Press, turn the peg counterclockwise then clockwise; if it did not slip in, tilt away from the contact.
+
+    Each attempt: touch down and press with `press_n`; turn `spin_turn_deg` counterclockwise, then the same
+    clockwise, watching the axial reading: within `free_band_n` of the free reading f_free means the joint
+    let go of its stored press and the peg slipped in (paper 001, III-C); the peg is then pushed to depth.
+    On failure, the contact direction is estimated from the moments at contact and `estimate_after_s` into
+    the counterclockwise turn; the peg is withdrawn, the wrist tilted `correction_deg` away from the
+    contact, and the next attempt starts. At most `max_corrections` corrections. Randomised: the start
+    position and tilt (by the campaign) and the sensor noise. Success (judged by the rig): tip below the
+    insertion depth within the clearance of the hole axis. Rows record the attempt that succeeded and
+    every contact-direction estimate.
+    """
+
+    name = "car"
+    Params = CaRParams
+    params: CaRParams
+
+    def run(self, rig: Rig, rng: np.random.Generator) -> Outcome:
+        p = self.params
+        f_free = float(rig.measure(0.05)[2])
+        speed = math.radians(p.spin_speed_deg_s)
+        turn_s = p.spin_turn_deg / p.spin_speed_deg_s
+        estimates: list[float] = []
+        info: dict = {"f_free_n": f_free, "attempts": 0, "success_attempt": None, "estimates_deg": estimates}
+
+        def released() -> bool:
+            return abs(rig.wrench()[2] - f_free) <= p.free_band_n
+
+        for attempt in range(1, p.max_corrections + 2):
+            info["attempts"] = attempt
+            slipped = not rig.touch_down(p.press_n) or self._turn(rig, speed, turn_s, released, estimates)
+            if slipped and rig.insert(p.press_n, p.insert_timeout_s) and rig.axial_travel() >= p.drop_mm * MM:
+                info["success_attempt"] = attempt
+                info["found_at_s"] = rig.time
+                return Outcome(True, "", info)
+            if attempt > p.max_corrections:
+                break
+            rig.retract(p.retract_mm * MM, p.retract_force_n, timeout_s=2.0)
+            if estimates:
+                away = -np.array([math.cos(math.radians(estimates[-1])), math.sin(math.radians(estimates[-1]))])
+                rig.tilt_to(rig.commanded_tilt() + math.radians(p.correction_deg) * away, p.tilt_time_s)
+        return Outcome(False, f"not inserted after {info['attempts']} CaR attempts", info)
+
+    def _turn(self, rig: Rig, speed: float, turn_s: float, released, estimates: list[float]) -> bool:
+        """Counterclockwise then clockwise; True when the press was released. Records the contact estimate."""
+        p = self.params
+        before = rig.wrench()[3:5].copy()
+        if rig.spin(speed, p.estimate_after_s, until=released):
+            return True
+        direction = contact_direction(before, rig.wrench()[3:5])
+        estimates.append(math.degrees(math.atan2(direction[1], direction[0])))
+        return rig.spin(speed, turn_s - p.estimate_after_s, until=released) or rig.spin(-speed, turn_s, until=released)

@@ -1,0 +1,44 @@
+"""CaR's contact-direction estimate on a clean single-point contact (flat floor, tilted peg)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from pih.sim.rig import Rig
+from pih.spec import LimitsSpec, load_campaign
+from pih.strategies.car import contact_direction
+from pih.trial import scene_for
+from tests.conftest import small_campaign
+
+
+@pytest.fixture(scope="module")
+def floor_scenario(tmp_path_factory):
+    path = tmp_path_factory.mktemp("floor") / "c.yaml"
+    scenario = {"from": "car_16mm", "geometry": {"hole": False}}
+    path.write_text(yaml.safe_dump(small_campaign(scenario=scenario, reference=None)))
+    return load_campaign(path).scenario
+
+
+def test_contact_direction_is_left_of_the_movement() -> None:
+    # a moment change (0, -0.1) reads as a movement along +x; turning counterclockwise, the contact is on
+    # the left of the movement: +y
+    np.testing.assert_allclose(contact_direction(np.zeros(2), np.array([0.0, -0.1])), [0.0, 1.0], atol=1e-12)
+
+
+@pytest.mark.parametrize("azimuth_deg", [0.0, 45.0, 90.0, 180.0, 250.0])
+def test_estimate_within_30_degrees_on_a_single_point_contact(floor_scenario, azimuth_deg: float) -> None:
+    """Tilted 5° toward an azimuth, the lowest rim point (the contact) lies in that azimuth (paper 001, III-B)."""
+    rig = Rig(scene_for(floor_scenario), rig=floor_scenario.rig, sensor=floor_scenario.sensor,
+              limits=LimitsSpec(time_budget_s=5), rng=np.random.default_rng(1))  # fmt: skip
+    rig.start(x_m=0.0, y_m=0.0, tilt_azimuth_deg=azimuth_deg, tilt_deg=5.0)
+    rig.touch_down(20.0)
+    rig.press(20.0, 0.2)
+    before = rig.wrench()[3:5].copy()
+    rig.spin(math.pi, 0.1)
+    c = contact_direction(before, rig.wrench()[3:5])
+    error = (math.degrees(math.atan2(c[1], c[0])) - azimuth_deg + 180) % 360 - 180
+    assert abs(error) < 30.0
