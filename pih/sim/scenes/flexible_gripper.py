@@ -18,8 +18,8 @@ from pydantic import Field, PositiveFloat
 
 from pih.sim import carriage
 from pih.sim.physics import apply_options, set_contact
-from pih.sim.scenes import BuiltScene, Scene, SceneFacts
-from pih.sim.scenes.round_peg import RoundPegParams, add_plate, boxes_for_polygon_error, polygon_error
+from pih.sim.scenes import BuiltScene, Scene
+from pih.sim.scenes.round_peg import RoundPegParams, add_plate, boxes_for_polygon_error, compile_scene
 from pih.spec import ScenarioSpec
 
 MM = 1e-3
@@ -110,15 +110,7 @@ class FlexibleGripper(Scene):
         palm.add_site(name="tip", pos=[0, 0, -length])
         _set_joint_damping(spec, stiffness, g.joint_damping_ratio)
 
-        model, gains = carriage.compile_with_drives(spec, scenario.rig)
-        facts = SceneFacts(
-            radial_clearance_m=(g.hole_diameter_mm - g.peg_diameter_mm) * MM / 2,
-            polygon_error_m=polygon_error(hole_r, boxes),
-            insertion_depth_m=g.insertion_depth_mm * MM,
-            surface_z_m=0.0,
-            sensor_height_m=sensor_z,
-        )
-        return BuiltScene(spec=spec, model=model, facts=facts, gains=gains)
+        return compile_scene(spec, scenario, g, hole_r=hole_r, boxes=boxes, sensor_height_m=sensor_z)
 
 
 def _set_joint_damping(spec: mujoco.MjSpec, stiffness: list[float], ratio: float) -> None:

@@ -106,13 +106,20 @@ def build_round_scene(
     peg.add_site(name="tip", pos=[0, 0, 0])
     carriage.add_wrist_sensor(spec, peg, pos=[0, 0, length])
 
+    return compile_scene(spec, scenario, g, hole_r=hole_r, boxes=boxes, sensor_height_m=length)
+
+
+def compile_scene(
+    spec: mujoco.MjSpec, scenario: ScenarioSpec, g: RoundPegParams, *, hole_r: float, boxes: int, sensor_height_m: float
+) -> BuiltScene:
+    """Add the rig's drives, compile, and state the facts of a peg over a polygonal hole (plate top z = 0)."""
     model, gains = carriage.compile_with_drives(spec, scenario.rig)
     facts = SceneFacts(
         radial_clearance_m=(g.hole_diameter_mm - g.peg_diameter_mm) * MM / 2,
         polygon_error_m=polygon_error(hole_r, boxes),
         insertion_depth_m=g.insertion_depth_mm * MM,
         surface_z_m=0.0,
-        sensor_height_m=length,
+        sensor_height_m=sensor_height_m,
     )
     return BuiltScene(spec=spec, model=model, facts=facts, gains=gains)
 
