@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from pih.seeding import strategy_rng
-from pih.sim.rig import InvalidSimulation, Rig, Trace, TrialStop
+from pih.sim.rig import InvalidSimulation, Rig, TrialStop
 from pih.sim.scenes import BuiltScene, build_scene
 from pih.spec import LimitsSpec, ScenarioSpec, StrategySpec, spec_hash
 from pih.strategies import STRATEGIES
@@ -92,6 +92,7 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
         reason = f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=-3)}"
     row.update(status=status, success=bool(success and status == "ok"), reason=reason)
     row.update(_physics_fields(rig))
+    row.update(rig.record if rig is not None else {})  # what the strategy noted so far, even if it was stopped
     row.update(info)
     row["wall_s"] = time.perf_counter() - wall_start
     if trace and rig is not None and rig.trace is not None:
@@ -112,6 +113,3 @@ def _physics_fields(rig: Rig | None) -> dict[str, Any]:
         "max_force_n": rig.max_force_n,
         "max_moment_nm": rig.max_moment_nm,
     }
-
-
-__all__ = ["Trace", "TrialTask", "run_trial"]

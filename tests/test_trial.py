@@ -57,3 +57,14 @@ def test_safety_stop_ends_a_trial(write_campaign) -> None:
     data = small_campaign(trials=1, limits={"time_budget_s": 5.0, "max_force_n": 5.0})
     row = run_trial(plan(load_campaign(write_campaign(data)))[0])
     assert not row["success"] and row["reason"].startswith("safety stop")
+
+
+def test_strategy_notes_survive_a_budget_stop(tiny_models, write_campaign) -> None:
+    _, _, models = tiny_models
+    strategy = {"from": "pv_ga_svm", "params": {"classifier": str(models["ga"].path)}}
+    data = small_campaign(trials=1, reference=None, scenario="keyed_60mm", strategies=[strategy],
+                          initial_error={"position": {"kind": "uniform_disc", "radius_mm": 0.6}},
+                          limits={"time_budget_s": 0.8})  # fmt: skip
+    row = run_trial(plan(load_campaign(write_campaign(data)))[0])
+    assert "time budget" in row["reason"] and not row["success"]
+    assert row["classifications"] >= 1 and len(row["predicted"]) == row["classifications"]

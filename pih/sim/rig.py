@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -116,6 +117,7 @@ class Rig:
         self.max_moment_nm = 0.0
         self.finite = True
         self.contact_z: float | None = None
+        self.record: dict[str, Any] = {}  # a strategy's running notes: they reach the row even if a stop ends it
         self._steps = 0
         self._t0 = 0.0
         self._deadline = math.inf

@@ -66,7 +66,8 @@ class CaR(Strategy):
         speed = math.radians(p.spin_speed_deg_s)
         turn_s = p.spin_turn_deg / p.spin_speed_deg_s
         estimates: list[float] = []
-        info: dict = {"f_free_n": f_free, "attempts": 0, "success_attempt": None, "estimates_deg": estimates}
+        info = rig.record
+        info.update(f_free_n=f_free, attempts=0, success_attempt=None, estimates_deg=estimates)
 
         def released() -> bool:
             return abs(rig.wrench()[2] - f_free) <= p.free_band_n

@@ -70,7 +70,8 @@ class PositionVector(Strategy):
         predicted: list[str] = []
         truth: list[str] = []
         distances: list[float] = []
-        info = {"classifications": 0, "correct": 0, "predicted": predicted, "true": truth, "rho_mm": distances}
+        info = rig.record
+        info.update(classifications=0, correct=0, predicted=predicted, true=truth, rho_mm=distances)
         if rig.touch_down(protocol.press_n):
             while True:
                 if len(predicted) >= p.max_classifications:
