@@ -51,10 +51,12 @@ class PositionVector(Strategy):
     def check_campaign(cls, params: PositionVectorParams, campaign: CampaignSpec) -> None:
         path = Path(params.classifier)
         card = read_card(path, how_to_train=how_to_train(path))
-        if card["scenario_hash"] != spec_hash(campaign.scenario):
+        now = spec_hash(campaign.scenario)
+        if card["scenario_hash"] != now:
             raise InputError(
-                f"classifier {path} was trained on scenario {card['training']['scenario']['name']!r} as it was "
-                f"then, not on this campaign's {campaign.scenario.name!r}; {how_to_train(path)}"
+                f"classifier {path} was trained on another scenario: {card['training']['scenario']['name']!r} "
+                f"with hash {card['scenario_hash'][:12]}, while this campaign's {campaign.scenario.name!r} resolves "
+                f"to {now[:12]} (a geometry, physics, rig or sensor setting differs); {how_to_train(path)}"
             )
 
     def run(self, rig: Rig, rng: np.random.Generator) -> Outcome:

@@ -40,7 +40,7 @@ def test_model_trained_on_another_scenario_is_refused(tiny_models, write_campaig
     _, _, models = tiny_models
     data = pv_campaign(str(models["ga"].path), scenario={"from": "keyed_60mm", "geometry": {"friction": 0.5}})
     result = CliRunner().invoke(app, ["run", "campaign", str(write_campaign(data)), "--out", str(tmp_path / "r")])
-    assert result.exit_code == 2 and "was trained on scenario 'keyed_60mm' as it was then" in result.stderr
+    assert result.exit_code == 2 and "was trained on another scenario: 'keyed_60mm' with hash" in result.stderr
     assert not (tmp_path / "r").exists()
 
 
