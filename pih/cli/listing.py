@@ -32,7 +32,7 @@ def list_items(kind: Annotated[Kind, typer.Argument(help="strategies, scenarios 
             cls = STRATEGIES.get(name)
             typer.echo(f"{name}: {_first_line(cls.__doc__)}  [{cls.__module__}]")
             for field, info in cls.Params.model_fields.items():
-                typer.echo(f"    {field} = {info.default!r}")
+                typer.echo(f"    {field} = {'(required)' if info.is_required() else repr(info.default)}")
     elif kind is Kind.scenarios:
         for name in fragment_names(configs, "scenario"):
             data = yaml.safe_load((configs / "scenarios" / f"{name}.yaml").read_text()) or {}
