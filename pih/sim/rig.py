@@ -162,9 +162,6 @@ class Rig:
         """Simulated seconds since the strategy started."""
         return self.data.time - self._t0
 
-    def time_left(self) -> float:
-        return self._deadline - self.data.time
-
     def commanded_xy(self) -> np.ndarray:
         """Where the robot commands the peg tip in the plane (metres)."""
         return self.data.ctrl[list(self._servo)].copy()
