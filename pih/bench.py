@@ -22,14 +22,12 @@ class RecordingRig(Rig):
 
     def __init__(self, *args, **kwargs) -> None:
         super().__init__(*args, **kwargs)
-        self.initial_qpos = self.data.qpos.copy()
+        self.initial_qpos: np.ndarray | None = None
         self.controls: list[np.ndarray] = []
 
-    def start(self, *, x_m: float, y_m: float) -> None:
-        self.initial_qpos[:3] = x_m, y_m, self.facts.surface_z_m + self.spec.approach_gap_mm * 1e-3
-        super().start(x_m=x_m, y_m=y_m)
-
     def _step(self) -> None:
+        if self.initial_qpos is None:  # the state the trial's first step starts from
+            self.initial_qpos = self.data.qpos.copy()
         self.controls.append(self.data.ctrl.copy())
         super()._step()
 
@@ -46,7 +44,9 @@ def raw_step_seconds(task: TrialTask) -> tuple[float, int]:
         recorded.append(RecordingRig(*args, **kwargs))
         return recorded[-1]
 
-    run_trial(task, rig_class=factory)  # type: ignore[arg-type]
+    row = run_trial(task, rig_class=factory)  # type: ignore[arg-type]
+    if row["status"] != "ok":
+        raise RuntimeError(f"the recorded trial did not run cleanly: {row['reason']}")
     rig = recorded[0]
     model = scene_for(task.scenario).model
     data = mujoco.MjData(model)
