@@ -146,21 +146,22 @@ def run_campaign(
 ) -> RunSummary:
     """Run (or finish, with `resume`) the campaign into `run_dir`; rows are appended as trials end."""
     tasks = plan(spec, strategies=strategies)
-    if resume:
-        manifest = run_dir.read_manifest()
-        if manifest.get("campaign_hash") != spec.content_hash():
-            raise InputError(
-                f"{run_dir.path}: the campaign changed since this run started (hash "
-                f"{manifest.get('campaign_hash', '?')[:12]} there, {spec.content_hash()[:12]} now); "
-                "resume with the same campaign file, --trials and --seed, or start a new run"
-            )
-    elif run_dir.path.exists() and any(run_dir.path.iterdir()):
+    keys = {t.key for t in tasks}
+    if resume and not run_dir.exists():
+        raise InputError(f"{run_dir.path}: no run to resume ({run_dir.manifest_path.name} not found)")
+    if not resume and run_dir.path.exists() and any(run_dir.path.iterdir()):
         raise InputError(f"{run_dir.path}: already holds files; pass --resume to finish that run, or another --out")
 
     with run_dir.lock():
         if resume:
-            rows, _ = run_dir.read_rows(repair=True)
             manifest = run_dir.read_manifest()
+            if manifest.get("campaign_hash") != spec.content_hash():
+                raise InputError(
+                    f"{run_dir.path}: the campaign changed since this run started (hash "
+                    f"{manifest.get('campaign_hash', '?')[:12]} there, {spec.content_hash()[:12]} now); "
+                    "resume with the same campaign file, --trials and --seed, or start a new run"
+                )
+            rows, _ = run_dir.read_rows(repair=True)
         else:
             rows, manifest = [], new_manifest(spec, campaign_file=campaign_file)
             if scene_xml is not None:
@@ -170,7 +171,7 @@ def run_campaign(
         manifest.update(status="running", resumed=manifest.get("resumed", 0) + int(resume))
         run_dir.write_manifest(manifest)
         if on_start:
-            on_start(len(tasks), [r for r in rows if (r["trial"], r["strategy"]) in {t.key for t in tasks}])
+            on_start(len(tasks), [r for r in rows if (r["trial"], r["strategy"]) in keys])
         executor = make_executor(min(jobs, max(1, len(todo))))
         finished: list[Row] = []
         try:

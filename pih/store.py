@@ -35,10 +35,7 @@ class RunDirectory:
 
     def write_manifest(self, manifest: dict[str, Any]) -> None:
         """Write the manifest atomically (a temporary file renamed over the old one)."""
-        self.path.mkdir(parents=True, exist_ok=True)
-        tmp = self.manifest_path.with_suffix(".json.tmp")
-        tmp.write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
-        os.replace(tmp, self.manifest_path)
+        self.write_text(MANIFEST, json.dumps(manifest, indent=2, sort_keys=True) + "\n")
 
     def read_manifest(self) -> dict[str, Any]:
         try:
@@ -52,6 +49,8 @@ class RunDirectory:
         return data
 
     def write_text(self, name: str, text: str) -> Path:
+        """Write a file of the run directory atomically: a temporary file renamed over the old one."""
+        self.path.mkdir(parents=True, exist_ok=True)
         target = self.path / name
         tmp = target.with_name(target.name + ".tmp")
         tmp.write_text(text)

@@ -143,3 +143,10 @@ def test_ctrl_c_on_a_parallel_run_says_how_to_resume(serial_rows, write_campaign
     assert json.loads((out / "manifest.json").read_text())["status"] == "interrupted"
     subprocess.run([*command, "--resume"], check=True, capture_output=True, timeout=120)
     assert comparable(RunDirectory(out).read_rows()[0]) == serial_rows
+
+
+def test_resume_of_a_missing_run_is_refused_and_writes_nothing(write_campaign, tmp_path: Path) -> None:
+    run = RunDirectory(tmp_path / "never")
+    with pytest.raises(InputError, match="no run to resume"):
+        run_campaign(load_campaign(write_campaign(small_campaign(trials=1))), run, jobs=1, resume=True)
+    assert not run.path.exists()

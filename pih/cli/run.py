@@ -64,8 +64,6 @@ def campaign(
         raise InputError("--resume needs --out RUN_DIR: the run directory to finish")
     select_strategies(spec, strategy)
     run_dir = RunDirectory(out or default_run_dir(spec))
-    if resume and not run_dir.exists():
-        raise InputError(f"{run_dir.path}: no run to resume ({run_dir.manifest_path.name} not found)")
     scene_xml = scene_for(spec.scenario).spec.to_xml()
     progress = Progress(
         TextColumn("{task.description}"),
