@@ -334,20 +334,20 @@ class Rig:
         sx, sy = self._servo
         fx, fy = self._feed
         press = self._press
-        for k in range(steps):
-            if path is not None:
-                ctrl[sx], ctrl[sy] = path[k]
-                ctrl[fx], ctrl[fy] = velocity[k]
-            if force is not None:
-                ctrl[press] = self._hold_z - force[k]
-            self._step()
-            if until is not None and until():
+        try:
+            for k in range(steps):
                 if path is not None:
-                    ctrl[fx] = ctrl[fy] = 0.0
-                return True
-        if path is not None:
-            ctrl[fx] = ctrl[fy] = 0.0
-        return False
+                    ctrl[sx], ctrl[sy] = path[k]
+                    ctrl[fx], ctrl[fy] = velocity[k]
+                if force is not None:
+                    ctrl[press] = self._hold_z - force[k]
+                self._step()
+                if until is not None and until():
+                    return True
+            return False
+        finally:
+            if path is not None:  # hold the reached point: no feed-forward left running
+                ctrl[fx] = ctrl[fy] = 0.0
 
     def _step(self) -> None:
         d = self.data
