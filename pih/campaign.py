@@ -39,31 +39,31 @@ Row = dict[str, Any]
 def plan(spec: CampaignSpec, *, strategies: list[str] | None = None) -> list[TrialTask]:
     """Trials × strategies, trial-major; trial i's starting error is drawn once and shared by all."""
     chosen = select_strategies(spec, strategies)
+    arms = [arm for arm in spec.arms() if arm.label in chosen]
     tasks = []
     for trial in range(spec.trials):
         seed = trial_seed(spec.seed, trial)
-        error = sample_initial_error(spec.initial_error, error_rng(seed))
         trace = trial in spec.trace_trials
-        tasks.extend(
-            TrialTask(trial, seed, s, error, spec.scenario, spec.limits, trace)
-            for s in spec.strategies
-            if s.label in chosen
-        )
+        for arm in arms:  # every arm draws from the same stream: the same start wherever their errors agree
+            error = sample_initial_error(arm.initial_error, error_rng(seed), trial)
+            strategy = arm.strategy.model_copy(update={"label": arm.label})
+            tasks.append(TrialTask(trial, seed, strategy, error, arm.scenario, spec.limits, trace, arm.variant))
     return tasks
 
 
 def select_strategies(spec: CampaignSpec, names: list[str] | None) -> list[str]:
     """Labels to run: all, or those named by label or by strategy name (unknown ones are an InputError)."""
-    labels = [s.label for s in spec.strategies]
+    arms = spec.arms()
+    labels = [arm.label for arm in arms]
     if not names:
         return labels
     chosen = []
     for name in names:
-        matches = [s.label for s in spec.strategies if name in (s.label, s.name)]
+        matches = [a.label for a in arms if name in (a.label, a.strategy.label, a.strategy.name, a.variant)]
         if not matches:
             raise InputError(
                 f"--strategy {name!r}: not in campaign {spec.name!r}"
-                f"{close_matches(name, labels + [s.name for s in spec.strategies])}; "
+                f"{close_matches(name, labels + [s.name for s in spec.strategies] + [v.name for v in spec.variants])}; "
                 f"its strategies: {', '.join(labels)}"
             )
         chosen.extend(m for m in matches if m not in chosen)

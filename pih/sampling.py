@@ -6,11 +6,14 @@ import math
 
 import numpy as np
 
-from pih.spec import InitialErrorSpec, Normal, UniformDisc, UniformSquare
+from pih.spec import AzimuthSweep, Fixed, InitialErrorSpec, Normal, UniformDisc, UniformSquare
 
 
-def sample_initial_error(spec: InitialErrorSpec, rng: np.random.Generator) -> dict[str, float]:
-    """Peg-axis offset from the hole axis (mm) and, if asked, the tilt of the peg axis (degrees)."""
+def sample_initial_error(spec: InitialErrorSpec, rng: np.random.Generator, trial: int = 0) -> dict[str, float]:
+    """Peg-axis offset from the hole axis (mm) and, if asked, the tilt of the peg axis (degrees).
+
+    `trial` only matters to a sweep, which is not random: trial i takes the sweep's i-th setting.
+    """
     x, y = _sample_position(spec.position, rng)
     error = {
         "x_mm": x,
@@ -18,13 +21,22 @@ def sample_initial_error(spec: InitialErrorSpec, rng: np.random.Generator) -> di
         "distance_mm": math.hypot(x, y),
         "azimuth_deg": math.degrees(math.atan2(y, x)),
     }
-    if spec.orientation is not None:
+    orientation = spec.orientation
+    if isinstance(orientation, AzimuthSweep):
+        steps = max(1, round(360.0 / orientation.azimuth_step_deg))
+        error["tilt_azimuth_deg"] = (trial % steps) * orientation.azimuth_step_deg
+        error["tilt_deg"] = orientation.inclination_deg
+    elif orientation is not None:
         error["tilt_azimuth_deg"] = float(rng.uniform(0.0, 360.0))
-        error["tilt_deg"] = float(rng.uniform(0.0, spec.orientation.max_deg))
+        error["tilt_deg"] = float(rng.uniform(0.0, orientation.max_deg))
     return error
 
 
-def _sample_position(spec: UniformDisc | UniformSquare | Normal, rng: np.random.Generator) -> tuple[float, float]:
+def _sample_position(
+    spec: UniformDisc | UniformSquare | Normal | Fixed, rng: np.random.Generator
+) -> tuple[float, float]:
+    if isinstance(spec, Fixed):
+        return spec.x_mm, spec.y_mm
     if isinstance(spec, UniformDisc):
         radius = spec.radius_mm * math.sqrt(rng.uniform())
         angle = rng.uniform(0.0, 2.0 * math.pi)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Literal, TypeVar, Union, get_args, get_origin
@@ -124,6 +125,14 @@ class Normal(Strict):
     max_mm: PositiveFloat | None = None
 
 
+class Fixed(Strict):
+    """The same offset in every trial (a sweep over another error, or a floor with no hole)."""
+
+    kind: Literal["fixed"]
+    x_mm: float = 0.0
+    y_mm: float = 0.0
+
+
 class OrientationCone(Strict):
     """Tilt of the peg axis: azimuth uniform in [0, 360), inclination uniform in [0, max_deg]."""
 
@@ -131,15 +140,25 @@ class OrientationCone(Strict):
     max_deg: Annotated[float, Field(gt=0, lt=90)]
 
 
-PositionError = Annotated[Union[UniformDisc, UniformSquare, Normal], Field(discriminator="kind")]  # noqa: UP007
-_UNION_TAGS = {"uniform_disc", "uniform_square", "normal"}
+class AzimuthSweep(Strict):
+    """Tilt of the peg axis by `inclination_deg` toward azimuths 0, step, 2·step, ... (trial i: (i mod n)·step),
+    so trials = repetitions × 360/step covers each direction equally (paper 001, III-B)."""
+
+    kind: Literal["azimuth_sweep"]
+    inclination_deg: Annotated[float, Field(gt=0, lt=90)]
+    azimuth_step_deg: Annotated[float, Field(gt=0, le=360)] = 10.0
+
+
+PositionError = Annotated[Union[UniformDisc, UniformSquare, Normal, Fixed], Field(discriminator="kind")]  # noqa: UP007
+OrientationError = Annotated[Union[OrientationCone, AzimuthSweep], Field(discriminator="kind")]  # noqa: UP007
+_UNION_TAGS = {"uniform_disc", "uniform_square", "normal", "fixed", "cone", "azimuth_sweep"}
 
 
 class InitialErrorSpec(Strict):
     """How each trial's starting error is drawn; the same draw is used for every strategy."""
 
     position: PositionError
-    orientation: OrientationCone | None = None
+    orientation: OrientationError | None = None
 
 
 class LimitsSpec(Strict):
@@ -184,13 +203,41 @@ class ReferenceRow(Strict):
 
     success_rate: Annotated[float, Field(ge=0, le=1)] | None = None
     mean_time_s: NonNegativeFloat | None = None
+    std_time_s: NonNegativeFloat | None = None
     accuracy: Annotated[float, Field(ge=0, le=1)] | None = None
+    mean_abs_error_deg: NonNegativeFloat | None = None
+    std_error_deg: NonNegativeFloat | None = None
     note: str = ""
 
 
 class ReferenceSpec(Strict):
+    """The paper's figures: per strategy label, and per row of a paper table the report rebuilds
+    (`table`: row name → figures, e.g. Table II's "within 2 mm"); printed beside, never fed in."""
+
     source: str
     strategies: dict[str, ReferenceRow] = {}
+    table: dict[str, ReferenceRow] = {}
+
+
+class VariantSpec(Strict):
+    """One arm of a sweep: overrides deep-merged into the campaign's scenario, every strategy's params and the
+    initial error. Each strategy runs once per variant, labelled "<label> [<variant>]", from the same starts."""
+
+    name: Annotated[str, Field(min_length=1)]
+    scenario: dict[str, Any] = {}
+    params: dict[str, Any] = {}
+    initial_error: dict[str, Any] = {}
+
+
+@dataclass(frozen=True)
+class Arm:
+    """What one labelled column of a campaign runs: a strategy under one variant's scenario and errors."""
+
+    label: str
+    variant: str | None
+    strategy: StrategySpec
+    scenario: ScenarioSpec
+    initial_error: InitialErrorSpec
 
 
 class CampaignSpec(Strict):
@@ -206,13 +253,32 @@ class CampaignSpec(Strict):
     strategies: Annotated[list[StrategySpec], Field(min_length=1)]
     reference: ReferenceSpec | None = None
     trace_trials: list[NonNegativeInt] = []
+    variants: list[VariantSpec] = []
+
+    def arms(self) -> list[Arm]:
+        """Strategies × variants, in the campaign's order (one arm per strategy when there are no variants)."""
+        if not self.variants:
+            return [Arm(s.label, None, s, self.scenario, self.initial_error) for s in self.strategies]
+        arms = []
+        for variant in self.variants:
+            scenario = ScenarioSpec.model_validate(_deep_merge(self.scenario.model_dump(), variant.scenario))
+            error = InitialErrorSpec.model_validate(_deep_merge(self.initial_error.model_dump(), variant.initial_error))
+            for s in self.strategies:
+                strategy = s.model_copy(update={"params": _deep_merge(s.params, variant.params)})
+                arms.append(Arm(f"{s.label} [{variant.name}]", variant.name, strategy, scenario, error))
+        return arms
 
     @model_validator(mode="after")
     def _labels_unique_and_referenced(self) -> CampaignSpec:
+        names = [v.name for v in self.variants]
+        if len(set(names)) != len(names):
+            repeated = sorted({n for n in names if names.count(n) > 1})
+            raise ValueError(f"variant names must be unique; repeated: {', '.join(repeated)}")
         labels = [s.label for s in self.strategies]
         dupes = sorted({x for x in labels if labels.count(x) > 1})
         if dupes:
             raise ValueError(f"strategy labels must be unique; repeated: {', '.join(dupes)}")
+        labels += [f"{s.label} [{v}]" for v in names for s in self.strategies]
         if self.reference:
             for label in self.reference.strategies:
                 if label not in labels:
@@ -548,6 +614,7 @@ def _with_plugin_params(spec: SpecModel, doc: _Document) -> SpecModel:
         ]
     resolved = spec.model_copy(update=update)
     if isinstance(resolved, CampaignSpec):
+        _check_variants(resolved, doc, checked)
         for i, strategy in enumerate(resolved.strategies):
             cls = STRATEGIES.get(strategy.name)
             try:
@@ -556,3 +623,24 @@ def _with_plugin_params(spec: SpecModel, doc: _Document) -> SpecModel:
                 where = ("strategies", i, "params")
                 raise InputError(f"{doc.locate(where)}: {key_path(where)}: {exc}") from None
     return resolved
+
+
+def _check_variants(spec: CampaignSpec, doc: _Document, checked: Callable[..., Any]) -> None:
+    """Each variant's merged scenario, errors and params must be valid on their own (named by the variant)."""
+    from pih.sim.scenes import SCENES
+    from pih.strategies import STRATEGIES
+
+    per_variant = len(spec.strategies)
+    for i, variant in enumerate(spec.variants):
+        at = ("variants", i)
+        try:
+            arms = spec.model_copy(update={"variants": [variant]}).arms()
+        except ValidationError as err:
+            problems = "; ".join(f"{key_path(e['loc'])}: {e['msg']}" for e in err.errors())
+            raise InputError(f"{doc.locate(at)}: {key_path(at)} ({variant.name!r}): {problems}") from None
+        assert len(arms) == per_variant
+        scenario = arms[0].scenario
+        checked(SCENES, scenario.scene, scenario.geometry, (*at, "scenario"), "geometry")
+        SCENES.get(scenario.scene).check_supports(arms[0].initial_error, where=doc.locate((*at, "initial_error")))
+        for arm in arms:
+            checked(STRATEGIES, arm.strategy.name, arm.strategy.params, at, "params")

@@ -27,6 +27,7 @@ class TrialTask:
     scenario: ScenarioSpec
     limits: LimitsSpec
     trace: bool = False
+    variant: str | None = None
 
     @property
     def key(self) -> tuple[int, str]:
@@ -55,6 +56,7 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
         "trial": task.trial,
         "strategy": task.strategy.label,
         "strategy_name": task.strategy.name,
+        **({"variant": task.variant} if task.variant is not None else {}),
         "seed": task.seed,
         "initial_error": task.initial_error,
     }

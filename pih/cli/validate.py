@@ -30,6 +30,7 @@ def validate(
         except InputError as exc:
             problems.append(str(exc))
             continue
-        typer.echo(f"ok: {file} ({spec.trials} trials x {len(spec.strategies)} strategies, seed {spec.seed})")
+        variants = f" x {len(spec.variants)} variants" if spec.variants else ""
+        typer.echo(f"ok: {file} ({spec.trials} trials x {len(spec.strategies)} strategies{variants}, seed {spec.seed})")
     if problems:
         raise InputError("\n".join(problems))

@@ -8,6 +8,7 @@ from typing import Any
 
 import pandas as pd
 
+from pih.report.car_figures import write_car_figures
 from pih.report.figures import write_figures
 from pih.report.markdown import render_report
 from pih.report.summary import summarise
@@ -28,7 +29,7 @@ def build_report(run_dir: RunDirectory) -> Report:
     manifest = run_dir.read_manifest()
     rows, truncated = run_dir.read_rows()
     summary = summarise(rows, manifest["campaign"])
-    figures = write_figures(run_dir.path, rows, manifest)
+    figures = write_figures(run_dir.path, rows, manifest) + write_car_figures(run_dir.path, rows, manifest)
     markdown = render_report(summary, rows, manifest, figures)
     run_dir.write_text("summary.csv", summary.to_csv(index=False))
     run_dir.write_text("report.md", markdown)

@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from pih.report.summary import rows_frame
+from pih.report.summary import arm_labels, rows_frame
 
 
 def radial_clearance_mm(manifest: dict[str, Any]) -> float | None:
@@ -29,7 +29,7 @@ def final_offset_figure(rows: list[dict[str, Any]], manifest: dict[str, Any], ta
         return None
     fig = Figure(figsize=(7, 3.5), layout="constrained")
     ax = fig.add_subplot()
-    order = [s["label"] for s in manifest["campaign"]["strategies"]]
+    order = arm_labels(manifest["campaign"])
     for label in [x for x in order if x in set(frame["strategy"])]:
         group = frame[frame["strategy"] == label]
         ok = group["success"].astype(bool)

@@ -9,6 +9,9 @@ from typing import Any
 
 import pandas as pd
 
+from pih.report.car_tables import car_sections
+from pih.report.summary import arm_labels, rows_frame
+
 
 def _pct(value: float) -> str:
     return "–" if value is None or math.isnan(value) else f"{100 * value:.1f} %"
@@ -33,7 +36,7 @@ def summary_table(summary: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
         cells = [r.strategy, str(r.trials)]
         cells += [_pct(r.accuracy), _pct(r.paper_accuracy)] if with_accuracy else []
         cells += [
-            f"{_pct(r.success_rate)} [{_pct(r.ci_low)}, {_pct(r.ci_high)}]",
+            "–" if math.isnan(r.success_rate) else f"{_pct(r.success_rate)} [{_pct(r.ci_low)}, {_pct(r.ci_high)}]",
             _pct(r.paper_success_rate),
             _sec(r.mean_time_s),
             _sec(r.median_time_s),
@@ -71,6 +74,7 @@ def render_report(
         lines += ["", f"Paper figures: {reference['source']}."]
         notes = [f"- {label}: {row['note']}" for label, row in reference["strategies"].items() if row.get("note")]
         lines += notes
+    lines += car_sections(rows_frame(rows), campaign, arm_labels(campaign))
     if figures:
         lines += ["", "## Figures", ""] + [f"![{f.stem}]({f.name})" for f in figures]
     failures = Counter(

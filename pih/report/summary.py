@@ -7,6 +7,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from pih.errors import InputError
 from pih.report.stats import wilson_interval
 
 SUMMARY_COLUMNS = [
@@ -34,7 +35,7 @@ def summarise(rows: list[dict[str, Any]], campaign: dict[str, Any]) -> pd.DataFr
     """Per strategy: trials, successes, Wilson 95 % interval, time of successful trials, paper values."""
     frame = rows_frame(rows)
     reference = (campaign.get("reference") or {}).get("strategies", {})
-    order = [s["label"] for s in campaign["strategies"]]
+    order = arm_labels(campaign)
     records = []
     for label in [*order, *sorted(set(frame["strategy"]) - set(order))]:
         group = frame[frame["strategy"] == label]
@@ -45,14 +46,15 @@ def summarise(rows: list[dict[str, Any]], campaign: dict[str, Any]) -> pd.DataFr
         times = group.loc[group["success"].astype(bool), "time_s"].to_numpy(dtype=float)
         low, high = wilson_interval(successes, n)
         paper = reference.get(label, {})
+        inserts = _inserts(str(group["strategy_name"].iloc[0])) if "strategy_name" in group else True
         records.append(
             {
                 "strategy": label,
                 "trials": n,
-                "successes": successes,
-                "success_rate": successes / n,
-                "ci_low": low,
-                "ci_high": high,
+                "successes": successes if inserts else np.nan,
+                "success_rate": successes / n if inserts else np.nan,
+                "ci_low": low if inserts else np.nan,
+                "ci_high": high if inserts else np.nan,
                 "mean_time_s": float(times.mean()) if len(times) else np.nan,
                 "median_time_s": float(np.median(times)) if len(times) else np.nan,
                 "std_time_s": float(times.std(ddof=1)) if len(times) > 1 else np.nan,
@@ -65,3 +67,20 @@ def summarise(rows: list[dict[str, Any]], campaign: dict[str, Any]) -> pd.DataFr
             }
         )
     return pd.DataFrame.from_records(records, columns=SUMMARY_COLUMNS)
+
+
+def arm_labels(campaign: dict[str, Any]) -> list[str]:
+    """The labels a (resolved, dumped) campaign's rows carry, in its order: strategy, or "strategy [variant]"."""
+    labels = [s["label"] for s in campaign["strategies"]]
+    variants = campaign.get("variants") or []
+    return [f"{label} [{v['name']}]" for v in variants for label in labels] if variants else labels
+
+
+def _inserts(strategy_name: str) -> bool:
+    """False for a measurement strategy (no insertion attempted): its success rate means nothing."""
+    from pih.strategies import STRATEGIES
+
+    try:
+        return bool(STRATEGIES.get(strategy_name).inserts)
+    except InputError:
+        return True

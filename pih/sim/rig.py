@@ -24,6 +24,7 @@ from pih.spec import LimitsSpec, RigSpec, SensorSpec
 
 MM = 1e-3
 _FREE_FALL_MARGIN_M = 2e-3  # travel past the surface that means the peg went straight into the hole
+_HOLD_STIFFNESS_N_PER_M = 1.0e5  # a position-held robot axis, as stiff as the in-plane servo
 
 
 def tilt_angles(azimuth_deg: float, inclination_deg: float) -> tuple[float, float]:
@@ -64,11 +65,12 @@ class InvalidSimulation(Exception):
 
 @dataclass
 class Trace:
-    """Time series at the sensor rate: time, commanded and true tip position, tared wrench."""
+    """Time series at the sensor rate: time, commanded and true tip position, tared wrench, commanded palm speed."""
 
     rows: list[list[float]] = field(default_factory=list)
     columns: tuple[str, ...] = (
         "t_s", "cmd_x_m", "cmd_y_m", "x_m", "y_m", "z_m", "fx_n", "fy_n", "fz_n", "mx_nm", "my_nm", "mz_nm",
+        "spin_rad_s",
     )  # fmt: skip
 
 
@@ -122,6 +124,7 @@ class Rig:
         self._t0 = 0.0
         self._deadline = math.inf
         self._armed = False  # safety stop and budget apply once the strategy has the rig
+        self._z_hold: float | None = None  # carriage height held by position control, or None (force control)
 
     # ------------------------------------------------------------------ setup
 
@@ -309,11 +312,20 @@ class Rig:
 
     # ------------------------------------------------------------------ stepping
 
+    def hold_height(self) -> None:
+        """Hold the carriage at its present height (position control) until the next press command.
+
+        A robot that pressed to a force and then stops keeps what the flexible joint stored: if the peg slips
+        in, the joint extends and the axial reading falls toward its free value (paper 001, III-A, Fig. 10).
+        """
+        self._z_hold = float(self.data.qpos[self._qz])
+
     def press_force(self) -> float:
         """The axial force (N, toward the surface) the rig is commanding beyond holding the tool's weight."""
         return self._hold_z - float(self.data.ctrl[self._press])
 
     def _set_press(self, force_n: float) -> None:
+        self._z_hold = None
         self.data.ctrl[self._press] = self._hold_z - force_n
 
     def _set_xy(self, x_m: float, y_m: float) -> None:
@@ -351,6 +363,8 @@ class Rig:
 
     def _step(self) -> None:
         d = self.data
+        if self._z_hold is not None:
+            d.ctrl[self._press] = self._hold_z + _HOLD_STIFFNESS_N_PER_M * (self._z_hold - d.qpos[self._qz])
         mujoco.mj_step(self.model, d)
         self._steps += 1
         if d.ncon:
@@ -392,6 +406,7 @@ class Rig:
                     *d.ctrl[list(self._servo)],
                     *d.site_xpos[self._tip],
                     *self.reading,
+                    0.0 if self._spin is None else d.ctrl[self._spin],
                 ]
             )
         if force >= self.limits.max_force_n or moment >= self.limits.max_moment_nm:

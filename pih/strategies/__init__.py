@@ -33,6 +33,7 @@ class Outcome:
 class Strategy(ABC):
     name: ClassVar[str]
     Params: ClassVar[type[StrategyParams]] = StrategyParams
+    inserts: ClassVar[bool] = True  # False for a measurement (no insertion): reports show no success rate
 
     def __init__(self, params: StrategyParams) -> None:
         self.params = params

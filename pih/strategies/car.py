@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 from pydantic import Field, NonNegativeInt, PositiveFloat
@@ -26,6 +27,7 @@ class CaRParams(StrategyParams):
     tilt_time_s: PositiveFloat = 0.3
     drop_mm: PositiveFloat = 0.5
     insert_timeout_s: PositiveFloat = 2.0
+    settle_timeout_s: PositiveFloat = 1.0
 
 
 def contact_direction(moment_before: np.ndarray, moment_after: np.ndarray) -> np.ndarray:
@@ -90,9 +92,31 @@ class CaR(Strategy):
     def _turn(self, rig: Rig, speed: float, turn_s: float, released, estimates: list[float]) -> bool:
         """Counterclockwise then clockwise; True when the press was released. Records the contact estimate."""
         p = self.params
-        before = rig.wrench()[3:5].copy()
-        if rig.spin(speed, p.estimate_after_s, until=released):
+        settle_and_hold(rig, p.press_n, p.free_band_n / 2, p.settle_timeout_s)
+        estimate, slipped = estimate_contact(rig, speed, p.estimate_after_s, until=released)
+        if slipped:
             return True
-        direction = contact_direction(before, rig.wrench()[3:5])
-        estimates.append(math.degrees(math.atan2(direction[1], direction[0])))
+        estimates.append(estimate)
         return rig.spin(speed, turn_s - p.estimate_after_s, until=released) or rig.spin(-speed, turn_s, until=released)
+
+
+def settle_and_hold(rig: Rig, force_n: float, tolerance_n: float, timeout_s: float) -> None:
+    """Press until the axial reading is within `tolerance_n` of `force_n`, then hold the carriage's height.
+
+    The flexible joint (7.15 N/mm axially) takes a few tenths of a second to load through the press axis'
+    damper; holding height afterwards is what lets the joint's stored press fall away when the peg slips in.
+    """
+    rig.press(force_n, timeout_s, until=lambda: rig.wrench()[2] >= force_n - tolerance_n)
+    rig.hold_height()
+
+
+def estimate_contact(
+    rig: Rig, speed_rad_s: float, after_s: float, until: Callable[[], bool] | None = None
+) -> tuple[float, bool]:
+    """Turn counterclockwise for `after_s` and estimate the contact azimuth (degrees) from the wrist moments
+    before and after (paper 001, III-C); the flag says `until` fired first (then there is no estimate)."""
+    before = rig.wrench()[3:5].copy()
+    if rig.spin(speed_rad_s, after_s, until=until):
+        return math.nan, True
+    direction = contact_direction(before, rig.wrench()[3:5])
+    return math.degrees(math.atan2(direction[1], direction[0])), False

@@ -17,7 +17,7 @@ def strategy_setup(name: str, tiny_models) -> dict:
         _, _, models = tiny_models
         params = {"classifier": str(models["ga"].path)}
         return {"scenario": "keyed_60mm", "strategies": [{"name": name, "params": params}]}
-    if name == "car":
+    if name in ("car", "contact_estimate"):
         return {"scenario": "car_16mm", "strategies": [{"name": name}]}
     return {"strategies": [{"name": name}]}
 

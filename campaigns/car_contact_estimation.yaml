@@ -1,0 +1,36 @@
+# The contact-direction experiment of the CaR paper (paper 001, III-B, Fig. 11, Table I): a peg tilted toward
+# 0°, 10°, ..., 350°, pressed on a flat floor, turned counterclockwise for 0.1 s; the contact direction is
+# estimated from the wrist moments. 36 directions x 5 repetitions; the four rows of Table I are variants.
+name: car_contact_estimation
+description: >
+  Contact-direction estimate on a flat floor (paper 001, III-B and Table I): tilt toward each of 36
+  directions, press, turn, estimate; 5 repetitions; 16 mm and 40 mm pegs, 10 N and 20 N, 5° and 10° tilt.
+seed: 20240703
+trials: 180                      # paper 001, III-B: 36 directions (every 10°), five times
+scenario:
+  from: car_16mm
+  geometry: {hole: false}        # paper 001, III-B: "pressed against the floor"
+initial_error:
+  position: {kind: fixed}
+  orientation: {kind: azimuth_sweep, inclination_deg: 5.0, azimuth_step_deg: 10.0}   # paper 001, III-B
+limits:
+  time_budget_s: 5.0
+strategies:
+  - {name: contact_estimate, label: estimate}
+variants:                        # Table I's rows: diameter, contact force, tilt
+  - name: 16 mm, 20 N, 5°
+  - name: 16 mm, 10 N, 5°
+    params: {press_n: 10.0}
+  - name: 40 mm, 20 N, 5°         # the rim of a 40 mm peg tilted 5° hangs 1.7 mm below its centre, and the
+                                  # 0.5 kg peg sags the joint 0.75 mm (twice that while it settles): start higher
+    scenario: {geometry: {peg_diameter_mm: 40.0, hole_diameter_mm: 40.1}, rig: {approach_gap_mm: 4.5}}
+  - name: 16 mm, 20 N, 10°        # ... and 1.4 mm for a 16 mm peg at 10°, plus the joint's 0.6 mm sag
+    scenario: {rig: {approach_gap_mm: 3.0}}
+    initial_error: {orientation: {inclination_deg: 10.0}}
+reference:
+  source: "Hayami et al. (paper 001), III-B and Table I"
+  strategies:
+    estimate [16 mm, 20 N, 5°]: {mean_abs_error_deg: 11.1, std_error_deg: 6.50}
+    estimate [16 mm, 10 N, 5°]: {mean_abs_error_deg: 18.9}
+    estimate [40 mm, 20 N, 5°]: {mean_abs_error_deg: 8.70}
+    estimate [16 mm, 20 N, 10°]: {mean_abs_error_deg: 6.49}

@@ -1,0 +1,130 @@
+"""The CaR paper's figures from a run (paper 001): 14 (start positions by the attempt that succeeded),
+15 (success against inclination and distance) and 9 (the peg-centre path while turning each way)."""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+
+from pih.report.car_tables import CAR, with_top_distance
+from pih.report.summary import rows_frame
+from pih.store import trace_name
+
+OUTCOMES = (  # the paper's colours: first, second, third success, failure
+    ("first attempt", 1.0, "tab:blue", "o"),
+    ("second attempt", 2.0, "lightskyblue", "^"),
+    ("third attempt", 3.0, "tab:green", "s"),
+)
+FAILURE_COLOUR = "tab:red"
+
+
+def _slug(label: str) -> str:
+    return re.sub(r"[^A-Za-z0-9.]+", "_", label).strip("_")
+
+
+def _outcome(group: pd.DataFrame) -> pd.Series:
+    attempt = group.get("success_attempt", pd.Series(np.nan, index=group.index)).astype(float)
+    return attempt.where(group["success"].astype(bool))
+
+
+def start_positions_figure(label: str, group: pd.DataFrame, target: Path) -> Path:
+    """Figure 14: the top of the peg at the start, coloured by the attempt that succeeded; circles at 2 and 4 mm."""
+    fig = Figure(figsize=(5.5, 5), layout="constrained")
+    ax = fig.add_subplot()
+    outcome = _outcome(group)
+    for name, k, colour, marker in OUTCOMES:
+        hit = outcome == k
+        ax.scatter(group.loc[hit, "top_x_mm"], group.loc[hit, "top_y_mm"], c=colour, marker=marker, s=22, label=name)
+    failed = outcome.isna()
+    ax.scatter(group.loc[failed, "top_x_mm"], group.loc[failed, "top_y_mm"], c=FAILURE_COLOUR, marker="x", s=22,
+               label="failure")  # fmt: skip
+    angle = np.linspace(0, 2 * math.pi, 200)
+    for radius, colour in ((2.0, "red"), (4.0, "green")):
+        ax.plot(radius * np.cos(angle), radius * np.sin(angle), color=colour, lw=1, label=f"{radius:g} mm")
+    ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal", title=f"Start of the peg top: {label}")
+    ax.legend(fontsize=7, loc="upper right")
+    fig.savefig(target, dpi=120)
+    return target
+
+
+def success_distribution_figure(label: str, group: pd.DataFrame, target: Path) -> Path:
+    """Figure 15: share of trials by outcome, against the inclination (1° bins) and the top's distance (1 mm)."""
+    fig = Figure(figsize=(10, 3.8), layout="constrained")
+    outcome = _outcome(group)
+    columns = [(name, colour, outcome == k) for name, k, colour, _ in OUTCOMES]
+    columns.append(("failure", FAILURE_COLOUR, outcome.isna()))
+    tilt = group.get("initial_error.tilt_deg", pd.Series(0.0, index=group.index)).fillna(0.0)
+    for ax, values, width, xlabel in zip(
+        fig.subplots(1, 2),
+        (tilt, group["top_distance_mm"]),
+        (1.0, 1.0),
+        ("inclination (°)", "distance of the peg top from the hole axis (mm)"),
+        strict=True,
+    ):
+        bins = np.floor(values / width).astype(int)
+        edges = np.arange(bins.min(), bins.max() + 1) if len(bins) else np.array([], dtype=int)
+        bottom = np.zeros(len(edges))
+        totals = np.array([(bins == e).sum() for e in edges], dtype=float)
+        for name, colour, mask in columns:
+            share = np.array([((bins == e) & mask).sum() for e in edges]) / np.where(totals > 0, totals, 1)
+            ax.bar(edges * width + width / 2, 100 * share, width=0.9 * width, bottom=100 * bottom, color=colour,
+                   label=name)  # fmt: skip
+            bottom += share
+        ax.set(xlabel=xlabel, ylabel="share of trials (%)", ylim=(0, 100))
+    fig.axes[0].legend(fontsize=7)
+    fig.suptitle(f"Outcome by inclination and distance: {label}")
+    fig.savefig(target, dpi=120)
+    return target
+
+
+def turning_path_figure(trace_csv: Path, hole_radius_mm: float, target: Path) -> Path | None:
+    """Figure 9: the peg-centre path while the palm turns counterclockwise and clockwise, hole edge drawn."""
+    trace = pd.read_csv(trace_csv)
+    if "spin_rad_s" not in trace or not (trace["spin_rad_s"] != 0).any():
+        return None
+    fig = Figure(figsize=(5.5, 5), layout="constrained")
+    ax = fig.add_subplot()
+    x, y = trace["x_m"] * 1e3, trace["y_m"] * 1e3
+    for sign, colour, name in ((1, "tab:blue", "counterclockwise"), (-1, "tab:orange", "clockwise")):
+        turning = np.sign(trace["spin_rad_s"]) == sign
+        ax.plot(x.where(turning), y.where(turning), color=colour, lw=1, label=f"turning {name}")
+    ax.plot(x.iloc[0], y.iloc[0], "go", ms=5, label="start")
+    angle = np.linspace(0, 2 * math.pi, 200)
+    ax.plot(hole_radius_mm * np.cos(angle), hole_radius_mm * np.sin(angle), "k", lw=0.8, label="hole edge")
+    ax.plot(0, 0, "k+", ms=8)
+    ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal", title=f"Peg-centre path: {trace_csv.stem}")
+    ax.legend(fontsize=7)
+    fig.savefig(target, dpi=120)
+    return target
+
+
+def write_car_figures(run_path: Path, rows: list[dict[str, Any]], manifest: dict[str, Any]) -> list[Path]:
+    """Figures 14 and 15 for each CaR arm of the run, figure 9 for each traced CaR trial."""
+    frame = rows_frame(rows)
+    if frame.empty or "strategy_name" not in frame or "initial_error.x_mm" not in frame:
+        return []
+    campaign = manifest["campaign"]
+    frame = with_top_distance(frame, campaign)
+    figures = []
+    car_labels = []
+    for label, group in frame.groupby("strategy", sort=False):
+        if group["strategy_name"].iloc[0] != CAR:
+            continue
+        car_labels.append(str(label))
+        slug = _slug(str(label))
+        figures.append(start_positions_figure(str(label), group, run_path / f"fig14-start-{slug}.png"))
+        figures.append(success_distribution_figure(str(label), group, run_path / f"fig15-outcome-{slug}.png"))
+    hole_radius = float(campaign["scenario"]["geometry"].get("hole_diameter_mm", 0.0)) / 2
+    for label in car_labels:
+        for trial in sorted(frame.loc[frame["strategy"] == label, "trial"]):
+            trace_csv = run_path / "traces" / trace_name(int(trial), label)
+            target = run_path / f"fig9-path-{trace_csv.stem}.png"
+            if trace_csv.is_file() and (figure := turning_path_figure(trace_csv, hole_radius, target)) is not None:
+                figures.append(figure)
+    return figures
