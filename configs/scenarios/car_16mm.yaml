@@ -3,10 +3,11 @@
 name: car_16mm
 scene: flexible_gripper
 description: 16 mm peg through a 6-DOF flexible joint into a 16.1 mm hole (0.1 mm clearance), vertical.
-physics:                         # the tool beyond the joint weighs 0.43 kg, not the 2.7 kg of the 60 mm peg, and
-  from: default                  # presses on one edge point: MuJoCo's soft contact sank 50-70 µm at the default
-  timestep_s: 0.00025            # 2 ms time constant. 0.25 ms steps allow a 0.5 ms constant, 16x stiffer, which
-  solref: [0.0005, 1.0]          # halves it: 5-35 µm while turning, still over 10 µm in half the trials (issue note)
+physics:                         # the tool beyond the joint weighs 0.43 kg and meets the hole on one edge point;
+  from: default                  # when the peg slips in, the joint's stored 10 N slams the rim into the hole's
+  timestep_s: 0.000125           # corner at ~20 mm/s. MuJoCo's soft contact sinks about speed x time constant:
+  solref: [0.00025, 1.0]         # 50-70 µm at the default 2 ms, 10-60 µm at 0.5 ms, under 10 µm (0.2 of the
+                                 # radial clearance) at 0.25 ms, the smallest constant 0.125 ms steps allow (2 steps)
 geometry:
   peg_diameter_mm: 16.0          # paper 001, III-C
   hole_diameter_mm: 16.1         # paper 001, III-C: 0.1 mm clearance
@@ -15,7 +16,8 @@ geometry:
   plate_thickness_mm: 20.0       # not stated: deeper than the insertion depth
   ring_width_mm: 15.0            # plate modelled 15 mm around the hole: the peg rim reaches 8 + 5.7 mm
   polygon_error_um: 10.0         # hole polygon within 10 µm of the circle (1/5 of the radial clearance)
-  insertion_depth_mm: 5.0        # not stated: "in to depth" taken as 5 mm, 100x the radial clearance
+  insertion_depth_mm: 3.0        # not stated: "in to depth" taken as 3 mm: past the 1.4 mm the joint's stored press
+                                 # drops the peg by itself, and captured (no tilt over 1.9° fits 3 mm deep)
   friction: 0.5                  # not stated: dry machined metal on metal (aluminium/steel 0.45-0.6);
                                  # the outcome flips between 0.3 and 0.5, see campaigns/car_friction.yaml
   condim: 4                      # sliding plus torsional friction: a pressed edge contact has a finite patch

@@ -125,6 +125,7 @@ class Rig:
         self._deadline = math.inf
         self._armed = False  # safety stop and budget apply once the strategy has the rig
         self._z_hold: float | None = None  # carriage height held by position control, or None (force control)
+        self._z_hold_effort = 0.0  # the press effort when the hold began: the servo's feed-forward
 
     # ------------------------------------------------------------------ setup
 
@@ -319,6 +320,7 @@ class Rig:
         in, the joint extends and the axial reading falls toward its free value (paper 001, III-A, Fig. 10).
         """
         self._z_hold = float(self.data.qpos[self._qz])
+        self._z_hold_effort = float(self.data.ctrl[self._press])
 
     def press_force(self) -> float:
         """The axial force (N, toward the surface) the rig is commanding beyond holding the tool's weight."""
@@ -364,7 +366,7 @@ class Rig:
     def _step(self) -> None:
         d = self.data
         if self._z_hold is not None:
-            d.ctrl[self._press] = self._hold_z + _HOLD_STIFFNESS_N_PER_M * (self._z_hold - d.qpos[self._qz])
+            d.ctrl[self._press] = self._z_hold_effort + _HOLD_STIFFNESS_N_PER_M * (self._z_hold - d.qpos[self._qz])
         mujoco.mj_step(self.model, d)
         self._steps += 1
         if d.ncon:

@@ -18,7 +18,7 @@ class CaRParams(StrategyParams):
     press_n: PositiveFloat = 10.0
     free_band_n: PositiveFloat = 1.0
     spin_speed_deg_s: PositiveFloat = 180.0
-    spin_turn_deg: PositiveFloat = 360.0
+    spin_turn_deg: PositiveFloat = 60.0
     estimate_after_s: PositiveFloat = 0.1
     correction_deg: float = Field(default=3.0, ge=0)
     max_corrections: NonNegativeInt = 2
@@ -47,15 +47,16 @@ def contact_direction(moment_before: np.ndarray, moment_after: np.ndarray) -> np
 class CaR(Strategy):
     """Press, turn the peg counterclockwise then clockwise; if it did not slip in, tilt away from the contact.
 
-    Each attempt: touch down and press with `press_n`; turn `spin_turn_deg` counterclockwise, then the same
-    clockwise, watching the axial reading: within `free_band_n` of the free reading f_free means the joint
-    let go of its stored press and the peg slipped in (paper 001, III-C); the peg is then pushed to depth.
+    Each attempt: touch down, press with `press_n` and hold the height; turn `spin_turn_deg` counterclockwise,
+    then twice that clockwise (through the start to as far the other way), watching the axial reading: within
+    `free_band_n` of the free reading f_free means the joint let go of its stored press and the peg slipped in
+    (paper 001, III-C); the peg is then pushed to depth.
     On failure, the contact direction is estimated from the moments at contact and `estimate_after_s` into
     the counterclockwise turn; the peg is withdrawn, the wrist tilted `correction_deg` away from the
     contact, and the next attempt starts. At most `max_corrections` corrections. Randomised: the start
     position and tilt (by the campaign) and the sensor noise. Success (judged by the rig): tip below the
-    insertion depth within the clearance of the hole axis. Rows record the attempt that succeeded and
-    every contact-direction estimate.
+    insertion depth within the clearance of the hole axis. Rows record the attempt that succeeded, every
+    contact-direction estimate, and the depth of each release that stalled short of the insertion depth.
     """
 
     name = "car"
@@ -69,7 +70,8 @@ class CaR(Strategy):
         turn_s = p.spin_turn_deg / p.spin_speed_deg_s
         estimates: list[float] = []
         info = rig.record
-        info.update(f_free_n=f_free, attempts=0, success_attempt=None, estimates_deg=estimates)
+        stalls: list[float] = []  # depth (mm) where a released peg stopped short of the insertion depth
+        info.update(f_free_n=f_free, attempts=0, success_attempt=None, estimates_deg=estimates, stalled_mm=stalls)
 
         def released() -> bool:
             return abs(rig.wrench()[2] - f_free) <= p.free_band_n
@@ -77,17 +79,20 @@ class CaR(Strategy):
         for attempt in range(1, p.max_corrections + 2):
             info["attempts"] = attempt
             slipped = not rig.touch_down(p.press_n) or self._turn(rig, speed, turn_s, released, estimates)
-            if slipped and rig.insert(p.press_n, p.insert_timeout_s) and rig.axial_travel() >= p.drop_mm * MM:
-                info["success_attempt"] = attempt
-                info["found_at_s"] = rig.time
-                return Outcome(True, "", info)
+            if slipped:
+                if rig.insert(p.press_n, p.insert_timeout_s) and rig.axial_travel() >= p.drop_mm * MM:
+                    info["success_attempt"] = attempt
+                    info["found_at_s"] = rig.time
+                    return Outcome(True, "", info)
+                stalls.append((rig.facts.surface_z_m - rig.tip_z()) / MM)
             if attempt > p.max_corrections:
                 break
             rig.retract(p.retract_mm * MM, p.retract_force_n, timeout_s=2.0)
             if estimates:
                 away = -np.array([math.cos(math.radians(estimates[-1])), math.sin(math.radians(estimates[-1]))])
                 rig.tilt_to(rig.commanded_tilt() + math.radians(p.correction_deg) * away, p.tilt_time_s)
-        return Outcome(False, f"not inserted after {info['attempts']} CaR attempts", info)
+        stalled = f"; released but stalled short of the depth {len(stalls)}x" if stalls else "; never released"
+        return Outcome(False, f"not inserted after {info['attempts']} CaR attempts{stalled}", info)
 
     def _turn(self, rig: Rig, speed: float, turn_s: float, released, estimates: list[float]) -> bool:
         """Counterclockwise then clockwise; True when the press was released. Records the contact estimate."""
@@ -97,7 +102,9 @@ class CaR(Strategy):
         if slipped:
             return True
         estimates.append(estimate)
-        return rig.spin(speed, turn_s - p.estimate_after_s, until=released) or rig.spin(-speed, turn_s, until=released)
+        return rig.spin(speed, turn_s - p.estimate_after_s, until=released) or rig.spin(
+            -speed, 2 * turn_s, until=released
+        )
 
 
 def settle_and_hold(rig: Rig, force_n: float, tolerance_n: float, timeout_s: float) -> None:

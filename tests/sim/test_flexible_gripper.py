@@ -38,7 +38,7 @@ def test_static_stiffness_matches_k(scenario, axis: int) -> None:
         data.xfrc_applied[model.body("gripper").id] = wrench
         data.qpos[model.joint("z").qposadr[0]] = 0.02  # well clear of the plate
         mujoco.mj_forward(model, data)
-        for _ in range(4000):  # 4 s: many periods of the slowest mode at ζ = 0.2
+        for _ in range(round(4.0 / model.opt.timestep)):  # 4 s: many periods of the slowest mode at ζ = 0.2
             mujoco.mj_step(model, data)
         deflection = data.qpos[model.joint(FLEX_JOINTS[axis]).qposadr[0]]
         assert deflection == pytest.approx(load / K[axis], rel=0.02)
@@ -66,3 +66,18 @@ def test_tilt_leans_the_peg_about_its_tip(scenario) -> None:
     # the pivot is the tip: it stays put but for the joint's sag under the leaning weight (0.37 N on 0.83 N/mm)
     assert abs(rig.true_offset()[1]) < 1.0e-3
     np.testing.assert_allclose(rig.commanded_tilt(), [0.0, np.radians(5.0)], atol=1e-9)
+
+
+def test_held_height_keeps_the_press_the_joint_stored(scenario) -> None:
+    """Pressed to 10 N on the plate and held: the carriage stays put and the joint keeps carrying ~10 N."""
+    rig = Rig(scene_for(scenario), rig=scenario.rig, sensor=scenario.sensor, limits=LimitsSpec(time_budget_s=5),
+              rng=np.random.default_rng(0))  # fmt: skip
+    rig.start(x_m=2e-3, y_m=0.0)  # 2 mm off the axis: the end face rests on the plate
+    rig.touch_down(10.0)
+    rig.press(10.0, 1.0, until=lambda: rig.wrench()[2] >= 9.5)
+    rig.hold_height()
+    z = rig.data.qpos[rig._qz]
+    rig.press_force()  # reading the commanded press does not change the hold
+    rig.measure(0.5)
+    assert abs(rig.data.qpos[rig._qz] - z) < 20e-6  # 1e5 N/m: the joint settling by 1 N moves it 10 µm
+    assert rig.wrench()[2] == pytest.approx(9.5, abs=0.5)

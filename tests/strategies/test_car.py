@@ -11,7 +11,7 @@ import yaml
 from pih.sim.rig import Rig
 from pih.spec import LimitsSpec, load_campaign
 from pih.strategies.car import contact_direction
-from pih.trial import scene_for
+from pih.trial import TrialTask, run_trial, scene_for
 from tests.conftest import small_campaign
 
 
@@ -42,3 +42,29 @@ def test_estimate_within_30_degrees_on_a_single_point_contact(floor_scenario, az
     c = contact_direction(before, rig.wrench()[3:5])
     error = (math.degrees(math.atan2(c[1], c[0])) - azimuth_deg + 180) % 360 - 180
     assert abs(error) < 30.0
+
+
+def car_row(x_mm: float, y_mm: float, tilt_azimuth_deg: float, tilt_deg: float, write_campaign) -> dict:
+    """One CaR trial (the shipped scenario and strategy) from a chosen start."""
+    spec = load_campaign(write_campaign(small_campaign(scenario="car_16mm", strategies=["car"], trials=1,
+                                                       reference=None, limits={"time_budget_s": 30.0})))  # fmt: skip
+    error = {"x_mm": x_mm, "y_mm": y_mm, "distance_mm": math.hypot(x_mm, y_mm), "azimuth_deg": 0.0,
+             "tilt_azimuth_deg": tilt_azimuth_deg, "tilt_deg": tilt_deg}  # fmt: skip
+    return run_trial(TrialTask(0, 3, spec.strategies[0], error, spec.scenario, spec.limits))
+
+
+def test_with_no_error_the_peg_goes_straight_in(write_campaign) -> None:
+    row = car_row(0.0, 0.0, 0.0, 0.0, write_campaign)
+    assert row["status"] == "ok" and row["success"], row["reason"]
+    assert row["success_attempt"] == 1 and row["estimates_deg"] == []  # no turn was needed
+    assert row["max_penetration_mm"] < 0.2 * 0.05
+
+
+@pytest.mark.parametrize(("x_mm", "y_mm", "tilt_azimuth_deg"), [(1.0, 0.0, 180.0), (0.0, -1.0, 90.0)])
+def test_small_offset_leaning_into_the_hole_inserts_in_one_attempt(write_campaign, x_mm, y_mm, tilt_azimuth_deg):
+    """1 mm off, leaning 2° toward the hole axis: the lowest rim point rests on the hole's edge (paper 001,
+    Fig. 3), and turning walks the peg about it onto the axis, where the joint's stored press lets it drop."""
+    row = car_row(x_mm, y_mm, tilt_azimuth_deg, 2.0, write_campaign)
+    assert row["status"] == "ok" and row["success"], row["reason"]
+    assert row["success_attempt"] == 1
+    assert row["final_offset_mm"] < 0.05 + 0.01 and row["final_depth_mm"] >= 3.0

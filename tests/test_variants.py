@@ -1,0 +1,82 @@
+"""Campaign variants (sweeps of scenario, params or errors from the same starts) and the sweep samplers."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from pih.campaign import plan, select_strategies
+from pih.errors import InputError
+from pih.sampling import sample_initial_error
+from pih.seeding import error_rng
+from pih.spec import AzimuthSweep, Fixed, InitialErrorSpec, load_campaign
+from tests.conftest import small_campaign
+
+FRICTION_SWEEP = [
+    {"name": "low", "scenario": {"geometry": {"friction": 0.1}}},
+    {"name": "fast", "params": {"speed_mm_s": 4.0}},
+    {"name": "wide", "initial_error": {"position": {"radius_mm": 0.5}}},
+]
+
+
+def test_each_strategy_runs_once_per_variant_with_its_overrides(write_campaign) -> None:
+    spec = load_campaign(write_campaign(small_campaign(trials=2, reference=None, variants=FRICTION_SWEEP)))
+    arms = spec.arms()
+    assert [a.label for a in arms] == ["Archimedes spiral [low]", "Archimedes spiral [fast]", "Archimedes spiral [wide]"]
+    low, fast, wide = arms
+    assert low.scenario.geometry["friction"] == 0.1 and fast.scenario.geometry["friction"] == 0.3
+    assert fast.strategy.params["speed_mm_s"] == 4.0 and low.strategy.params["speed_mm_s"] == 2.0
+    assert fast.strategy.params["pitch_mm"] == low.strategy.params["pitch_mm"]  # merged, not replaced
+    assert wide.initial_error.position.radius_mm == 0.5 and low.initial_error.position.radius_mm == 0.3
+
+    tasks = plan(spec)
+    assert len(tasks) == 6
+    assert {t.strategy.label for t in tasks} == {a.label for a in arms}
+    assert all(t.variant in ("low", "fast", "wide") for t in tasks)
+    first = [t for t in tasks if t.trial == 0]
+    assert first[0].initial_error == first[1].initial_error  # the same start where the errors agree
+    # the widened disc draws from the same stream: the same direction, the radius scaled
+    assert first[2].initial_error["azimuth_deg"] == pytest.approx(first[0].initial_error["azimuth_deg"])
+    assert first[2].initial_error["distance_mm"] == pytest.approx(first[0].initial_error["distance_mm"] * 0.5 / 0.3)
+
+
+def test_strategy_filter_accepts_a_variant_name(write_campaign) -> None:
+    spec = load_campaign(write_campaign(small_campaign(reference=None, variants=FRICTION_SWEEP)))
+    assert select_strategies(spec, ["fast"]) == ["Archimedes spiral [fast]"]
+    assert len(select_strategies(spec, ["spiral"])) == 3
+    with pytest.raises(InputError, match="not in campaign"):
+        select_strategies(spec, ["slow"])
+
+
+def test_a_bad_variant_names_the_variant_and_key(write_campaign) -> None:
+    bad_geometry = [{"name": "oops", "scenario": {"geometry": {"frction": 0.1}}}]
+    with pytest.raises(InputError, match=r"variants\[0\]\.scenario\.geometry\.frction.*did you mean .friction"):
+        load_campaign(write_campaign(small_campaign(reference=None, variants=bad_geometry)))
+    bad_param = [{"name": "oops", "params": {"speed_mm_s": -1}}]
+    with pytest.raises(InputError, match=r"variants\[0\]\.params\.speed_mm_s"):
+        load_campaign(write_campaign(small_campaign(reference=None, variants=bad_param)))
+    bad_key = [{"name": "oops", "sceanrio": {}}]
+    with pytest.raises(InputError, match="sceanrio"):
+        load_campaign(write_campaign(small_campaign(reference=None, variants=bad_key)))
+
+
+def test_variant_names_are_unique_and_references_may_name_arms(write_campaign) -> None:
+    with pytest.raises(InputError, match="unique"):
+        load_campaign(write_campaign(small_campaign(reference=None, variants=[{"name": "a"}, {"name": "a"}])))
+    reference = {"source": "t", "strategies": {"Archimedes spiral [a]": {"success_rate": 0.5}}}
+    spec = load_campaign(write_campaign(small_campaign(reference=reference, variants=[{"name": "a"}])))
+    assert spec.reference.strategies["Archimedes spiral [a]"].success_rate == 0.5
+
+
+def test_azimuth_sweep_visits_each_direction_once_per_repetition() -> None:
+    spec = InitialErrorSpec(
+        position=Fixed(kind="fixed", x_mm=0.5, y_mm=-0.5),
+        orientation=AzimuthSweep(kind="azimuth_sweep", inclination_deg=5.0, azimuth_step_deg=10.0),
+    )
+    errors = [sample_initial_error(spec, error_rng(trial), trial) for trial in range(72)]
+    azimuths = [e["tilt_azimuth_deg"] for e in errors]
+    assert azimuths[:36] == [10.0 * k for k in range(36)] and azimuths[36:] == azimuths[:36]
+    assert {e["tilt_deg"] for e in errors} == {5.0}
+    assert {(e["x_mm"], e["y_mm"]) for e in errors} == {(0.5, -0.5)}
+    assert errors[0]["distance_mm"] == pytest.approx(math.sqrt(0.5))
