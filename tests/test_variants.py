@@ -23,7 +23,7 @@ FRICTION_SWEEP = [
 def test_each_strategy_runs_once_per_variant_with_its_overrides(write_campaign) -> None:
     spec = load_campaign(write_campaign(small_campaign(trials=2, reference=None, variants=FRICTION_SWEEP)))
     arms = spec.arms()
-    assert [a.label for a in arms] == ["Archimedes spiral [low]", "Archimedes spiral [fast]", "Archimedes spiral [wide]"]
+    assert [a.label for a in arms] == [f"Archimedes spiral [{v}]" for v in ("low", "fast", "wide")]
     low, fast, wide = arms
     assert low.scenario.geometry["friction"] == 0.1 and fast.scenario.geometry["friction"] == 0.3
     assert fast.strategy.params["speed_mm_s"] == 4.0 and low.strategy.params["speed_mm_s"] == 2.0
