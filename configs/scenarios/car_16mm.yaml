@@ -4,10 +4,10 @@ name: car_16mm
 scene: flexible_gripper
 description: 16 mm peg through a 6-DOF flexible joint into a 16.1 mm hole (0.1 mm clearance), vertical.
 physics:                         # the tool beyond the joint weighs 0.43 kg and meets the hole on one edge point;
-  from: default                  # when the peg slips in, the joint's stored 10 N slams the rim into the hole's
-  timestep_s: 0.000125           # corner at ~20 mm/s. MuJoCo's soft contact sinks about speed x time constant:
-  solref: [0.00025, 1.0]         # 50-70 µm at the default 2 ms, 10-60 µm at 0.5 ms, under 10 µm (0.2 of the
-                                 # radial clearance) at 0.25 ms, the smallest constant 0.125 ms steps allow (2 steps)
+  from: default                  # when the peg slips in, the joint's stored 10 N drops it at up to 0.3 m/s onto
+  timestep_s: 0.0001             # the hole's corner. MuJoCo's soft contact sinks about speed x time constant:
+  solref: [0.0002, 1.0]          # 50-70 µm at the default 2 ms, 10-60 µm at 0.5 ms; at 0.2 ms (2 steps of 0.1 ms)
+                                 # most drops stay under 10 µm (0.2 of the radial clearance); the rest are invalid
 geometry:
   peg_diameter_mm: 16.0          # paper 001, III-C
   hole_diameter_mm: 16.1         # paper 001, III-C: 0.1 mm clearance

@@ -131,7 +131,11 @@ def trial(
     spec = campaign_from_dict(directory.read_manifest()["campaign"], source=str(directory.manifest_path))
     if index >= spec.trials:
         raise InputError(f"--trial {index}: the campaign has trials 0..{spec.trials - 1}")
-    task = next(t for t in plan(spec, strategies=[strategy]) if t.trial == index)
+    tasks = [t for t in plan(spec, strategies=[strategy]) if t.trial == index]
+    if len(tasks) > 1:
+        labels = ", ".join(repr(t.strategy.label) for t in tasks)
+        raise InputError(f"--strategy {strategy!r} names {len(tasks)} arms of this run; give one label: {labels}")
+    task = tasks[0]
     row = run_trial(task, trace=trace)
     series = row.pop("_trace", None)
     typer.echo(json.dumps(row, indent=2, sort_keys=True))

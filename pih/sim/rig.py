@@ -25,6 +25,8 @@ from pih.spec import LimitsSpec, RigSpec, SensorSpec
 MM = 1e-3
 _FREE_FALL_MARGIN_M = 2e-3  # travel past the surface that means the peg went straight into the hole
 _HOLD_STIFFNESS_N_PER_M = 1.0e5  # a position-held robot axis, as stiff as the in-plane servo
+_TAUGHT_TOLERANCE_M = 1e-6  # the start puts the hanging peg's tip this close to the sampled offset
+_MAX_SETTLE_PERIODS = 20
 
 
 def tilt_angles(azimuth_deg: float, inclination_deg: float) -> tuple[float, float]:
@@ -133,7 +135,9 @@ class Rig:
         """Place the peg tip at (x, y), approach_gap above the surface, tilted if asked; tare; start the clock.
 
         A tilt leans the peg's top toward `tilt_azimuth_deg` by `tilt_deg`, about the tip (a cone with its apex
-        at the peg's base); it needs a scene with a wrist.
+        at the peg's base); it needs a scene with a wrist. A tool that hangs off a soft joint sags under its
+        weight (sideways when horizontal or tilted); the mount is then moved so the settled tip is at (x, y),
+        as a robot taught the hole with that tool in hand would be: the offset is the peg's, not the mount's.
         """
         d = self.data
         d.qpos[[self._qx, self._qy, self._qz]] = (
@@ -148,16 +152,31 @@ class Rig:
             d.qpos[list(self._tilt_q)] = angles
         self._set_press(0.0)
         mujoco.mj_forward(self.model, d)
-        samples = []
-        for _ in range(self.sensor.tare_samples * self.sensor.every):
-            self._step()
-            if self._steps % self.sensor.every == 0:
-                samples.append(self.sensor.filtered.copy())
+        samples = self._settle()
+        sag = np.array([x_m, y_m]) - self.true_offset()
+        if np.hypot(*sag) > _TAUGHT_TOLERANCE_M:  # a soft tool hangs off its mount: teach where the peg is
+            for _ in range(_MAX_SETTLE_PERIODS):  # the joint's slowest mode takes about a second
+                before = self.true_offset()
+                samples = self._settle()
+                if np.hypot(*(np.subtract(self.true_offset(), before))) < _TAUGHT_TOLERANCE_M:
+                    break
+            d.qpos[[self._qx, self._qy]] += np.array([x_m, y_m]) - self.true_offset()
+            self._set_xy(*d.qpos[[self._qx, self._qy]])
+            samples = self._settle()
         self.sensor.tare(np.mean(samples, axis=0))
         self.reading = self.sensor.filtered - self.sensor.offset
         self._t0 = d.time
         self._deadline = d.time + self.limits.time_budget_s
         self._armed = True
+
+    def _settle(self) -> list[np.ndarray]:
+        """Step one tare period with nothing commanded; the filtered sensor readings it saw."""
+        samples = []
+        for _ in range(self.sensor.tare_samples * self.sensor.every):
+            self._step()
+            if self._steps % self.sensor.every == 0:
+                samples.append(self.sensor.filtered.copy())
+        return samples
 
     # ------------------------------------------------------------------ state the robot knows
 

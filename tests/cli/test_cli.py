@@ -100,3 +100,19 @@ def test_resume_needs_out_and_unknown_strategy_filter(write_campaign) -> None:
     assert result.exit_code == 2 and "--resume needs --out" in result.stderr
     result = runner.invoke(app, ["run", "campaign", campaign, "--strategy", "spirl", "--out", "/nonexistent/x"])
     assert result.exit_code == 2 and "did you mean" in result.stderr
+
+
+def test_variant_run_replays_by_label_and_refuses_an_ambiguous_name(write_campaign, tmp_path: Path) -> None:
+    variants = [{"name": "slow"}, {"name": "fast", "params": {"speed_mm_s": 4.0}}]
+    out = tmp_path / "run"
+    path = write_campaign(small_campaign(trials=1, reference=None, variants=variants))
+    result = runner.invoke(app, ["run", "campaign", str(path), "--out", str(out), "--jobs", "1"])
+    assert result.exit_code == 0, result.output
+    rows = [json.loads(line) for line in (out / "trials.jsonl").read_text().splitlines()]
+    assert sorted((r["strategy"], r["variant"]) for r in rows) == [
+        ("Archimedes spiral [fast]", "fast"), ("Archimedes spiral [slow]", "slow"),
+    ]  # fmt: skip
+    replay = runner.invoke(app, ["run", "trial", str(out), "--trial", "0", "--strategy", "Archimedes spiral [fast]"])
+    assert replay.exit_code == 0 and "replay identical" in replay.stderr, replay.output
+    ambiguous = runner.invoke(app, ["run", "trial", str(out), "--trial", "0", "--strategy", "spiral"])
+    assert ambiguous.exit_code == 2 and "give one label" in ambiguous.output

@@ -61,10 +61,13 @@ def test_tilt_leans_the_peg_about_its_tip(scenario) -> None:
     rig = Rig(scene_for(scenario), rig=scenario.rig, sensor=scenario.sensor, limits=LimitsSpec(time_budget_s=5),
               rng=np.random.default_rng(0))  # fmt: skip
     rig.start(x_m=0.0, y_m=0.0, tilt_azimuth_deg=90.0, tilt_deg=5.0)
-    sensor = rig.data.xpos[rig.model.body("sensor").id]  # robot side of the flexible joint: exactly as commanded
+    # the robot side of the flexible joint leans exactly as commanded, about the mount (the tip's place)
+    sensor = rig.data.xpos[rig.model.body("sensor").id] - rig.data.xpos[rig.model.body("carriage").id]
     assert np.degrees(np.arctan2(sensor[1], sensor[2])) == pytest.approx(5.0, abs=0.05), "top leans toward +y"
-    # the pivot is the tip: it stays put but for the joint's sag under the leaning weight (0.37 N on 0.83 N/mm)
-    assert abs(rig.true_offset()[1]) < 1.0e-3
+    # the leaning weight sags the soft joint sideways; the start moves the mount so the tip is where asked
+    mount_y = rig.data.qpos[rig._qy]
+    assert 1e-5 < abs(mount_y) < 2e-3
+    assert np.hypot(*rig.true_offset()) < 5e-6
     np.testing.assert_allclose(rig.commanded_tilt(), [0.0, np.radians(5.0)], atol=1e-9)
 
 

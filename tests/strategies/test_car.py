@@ -60,11 +60,15 @@ def test_with_no_error_the_peg_goes_straight_in(write_campaign) -> None:
     assert row["max_penetration_mm"] < 0.2 * 0.05
 
 
-@pytest.mark.parametrize(("x_mm", "y_mm", "tilt_azimuth_deg"), [(1.0, 0.0, 180.0), (0.0, -1.0, 90.0)])
-def test_small_offset_leaning_into_the_hole_inserts_in_one_attempt(write_campaign, x_mm, y_mm, tilt_azimuth_deg):
-    """1 mm off, leaning 2° toward the hole axis: the lowest rim point rests on the hole's edge (paper 001,
-    Fig. 3), and turning walks the peg about it onto the axis, where the joint's stored press lets it drop."""
-    row = car_row(x_mm, y_mm, tilt_azimuth_deg, 2.0, write_campaign)
+@pytest.mark.parametrize(
+    ("x_mm", "y_mm", "tilt_azimuth_deg", "tilt_deg"), [(1.0, 0.0, 180.0, 2.0), (0.5, 0.5, 225.0, 1.0)]
+)
+def test_small_offset_leaning_into_the_hole_inserts_in_one_attempt(
+    write_campaign, x_mm: float, y_mm: float, tilt_azimuth_deg: float, tilt_deg: float
+) -> None:
+    """0.7-1 mm off, leaning toward the hole axis: the tilted face rests on the hole's edge (paper 001, Fig. 3),
+    and turning walks the peg about its contact onto the axis, where the joint's stored press lets it drop."""
+    row = car_row(x_mm, y_mm, tilt_azimuth_deg, tilt_deg, write_campaign)
     assert row["status"] == "ok" and row["success"], row["reason"]
     assert row["success_attempt"] == 1
     assert row["final_offset_mm"] < 0.05 + 0.01 and row["final_depth_mm"] >= 3.0
