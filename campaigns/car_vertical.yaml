@@ -10,7 +10,7 @@ initial_error:
   position: {kind: uniform_square, half_width_mm: 4.0}   # paper 001, III-C and Table II: ±4 mm
   orientation: {kind: cone, max_deg: 5.0}                # paper 001, III-C: inverted cone, apex at the peg tip
 limits:
-  time_budget_s: 40.0            # three attempts take about 18 s here; the paper's third successes took 21.2 s
+  time_budget_s: 40.0            # three failed attempts take 10-16 s here; the paper's third successes took 21.2 s
   max_force_n: 50.0              # not stated in paper 001: the safety stop of paper 000, IV
   max_moment_nm: 5.0
 trace_trials: [0, 1, 2, 3]       # time series for figure 9 (the peg-centre path while turning)

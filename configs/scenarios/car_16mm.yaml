@@ -19,7 +19,7 @@ geometry:
   insertion_depth_mm: 3.0        # not stated: "in to depth" taken as 3 mm: past the 1.4 mm the joint's stored press
                                  # drops the peg by itself, and captured (no tilt over 1.9° fits 3 mm deep)
   friction: 0.5                  # not stated: dry machined metal on metal (aluminium/steel 0.45-0.6);
-                                 # the outcome flips between 0.3 and 0.5, see campaigns/car_friction.yaml
+                                 # success 30/43/43/30 % at 0.2/0.3/0.5/0.8 (campaigns/car_friction.yaml)
   condim: 4                      # sliding plus torsional friction: a pressed edge contact has a finite patch
   torsional_friction_m: 3.0e-5   # ~(2/3)·μ·a for a Hertz patch a ≈ 0.1 mm of a steel edge under 10 N
   orientation: vertical          # gravity along the insertion axis (paper 001, III-C)

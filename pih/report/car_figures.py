@@ -91,9 +91,9 @@ def turning_path_figure(trace_csv: Path, hole_radius_mm: float, target: Path) ->
     fig = Figure(figsize=(5.5, 5), layout="constrained")
     ax = fig.add_subplot()
     x, y = trace["x_m"] * 1e3, trace["y_m"] * 1e3
-    for sign, colour, name in ((1, "tab:blue", "counterclockwise"), (-1, "tab:orange", "clockwise")):
-        turning = np.sign(trace["spin_rad_s"]) == sign
-        ax.plot(x.where(turning), y.where(turning), color=colour, lw=1, label=f"turning {name}")
+    for sign, colour, width, name in ((1, "tab:blue", 3.0, "counterclockwise"), (-1, "tab:orange", 1.0, "clockwise")):
+        turning = np.sign(trace["spin_rad_s"]) == sign  # the broad ccw line shows under a cw path that retraces it
+        ax.plot(x.where(turning), y.where(turning), color=colour, lw=width, alpha=0.8, label=f"turning {name}")
     ax.plot(x.iloc[0], y.iloc[0], "go", ms=5, label="start")
     angle = np.linspace(0, 2 * math.pi, 200)
     ax.plot(hole_radius_mm * np.cos(angle), hole_radius_mm * np.sin(angle), "k", lw=0.8, label="hole edge")
