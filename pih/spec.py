@@ -626,11 +626,11 @@ def _with_plugin_params(spec: SpecModel, doc: _Document) -> SpecModel:
 
 
 def _check_variants(spec: CampaignSpec, doc: _Document, checked: Callable[..., Any]) -> None:
-    """Each variant's merged scenario, errors and params must be valid on their own (named by the variant)."""
+    """Each variant's merged scenario, errors and params must be valid on their own (named by the variant),
+    and each strategy must accept the campaign as that variant makes it (its `check_campaign` hook)."""
     from pih.sim.scenes import SCENES
     from pih.strategies import STRATEGIES
 
-    per_variant = len(spec.strategies)
     for i, variant in enumerate(spec.variants):
         at = ("variants", i)
         try:
@@ -638,9 +638,15 @@ def _check_variants(spec: CampaignSpec, doc: _Document, checked: Callable[..., A
         except ValidationError as err:
             problems = "; ".join(f"{key_path(e['loc'])}: {e['msg']}" for e in err.errors())
             raise InputError(f"{doc.locate(at)}: {key_path(at)} ({variant.name!r}): {problems}") from None
-        assert len(arms) == per_variant
-        scenario = arms[0].scenario
+        scenario, error = arms[0].scenario, arms[0].initial_error
         checked(SCENES, scenario.scene, scenario.geometry, (*at, "scenario"), "geometry")
-        SCENES.get(scenario.scene).check_supports(arms[0].initial_error, where=doc.locate((*at, "initial_error")))
+        SCENES.get(scenario.scene).check_supports(error, where=doc.locate((*at, "initial_error")))
+        as_run = spec.model_copy(update={"scenario": scenario, "initial_error": error, "variants": []})
         for arm in arms:
-            checked(STRATEGIES, arm.strategy.name, arm.strategy.params, at, "params")
+            cls = STRATEGIES.get(arm.strategy.name)
+            valid = checked(STRATEGIES, arm.strategy.name, arm.strategy.params, at, "params")
+            params = cls.Params.model_validate(valid)
+            try:
+                cls.check_campaign(params, as_run)
+            except InputError as exc:
+                raise InputError(f"{doc.locate(at)}: {key_path(at)} ({variant.name!r}): {exc}") from None

@@ -80,3 +80,13 @@ def test_azimuth_sweep_visits_each_direction_once_per_repetition() -> None:
     assert {e["tilt_deg"] for e in errors} == {5.0}
     assert {(e["x_mm"], e["y_mm"]) for e in errors} == {(0.5, -0.5)}
     assert errors[0]["distance_mm"] == pytest.approx(math.sqrt(0.5))
+
+
+def test_a_variant_that_changes_what_a_model_was_trained_on_is_refused(write_campaign, tiny_models) -> None:
+    _, _, models = tiny_models
+    strategy = {"name": "position_vector", "params": {"classifier": str(models["ga"].path)}}
+    data = small_campaign(scenario="keyed_60mm", strategies=[strategy], reference=None)
+    load_campaign(write_campaign(data))  # the model matches the campaign's own scenario
+    data["variants"] = [{"name": "same"}, {"name": "slippery", "scenario": {"geometry": {"friction": 0.1}}}]
+    with pytest.raises(InputError, match=r"variants\[1\] \('slippery'\).*pih train"):
+        load_campaign(write_campaign(data))
