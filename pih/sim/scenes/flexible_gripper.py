@@ -24,7 +24,10 @@ from pih.spec import ScenarioSpec
 
 MM = 1e-3
 FLEX_JOINTS = ("flex_x", "flex_y", "flex_z", "flex_rx", "flex_ry", "flex_rz")
-GRAVITY = {"vertical": (0.0, 0.0, -9.81), "horizontal": (0.0, -9.81, 0.0)}
+# Horizontal: gravity across the insertion axis along the joint's x, its stiffer lateral pair (k_fx = 3.62 N/mm,
+# k_my = 6.00 N·m/rad): paper 001 (II-A, IV) says the joint was arranged for horizontal use, and along y the
+# tool's weight alone would tip the peg 3° and sag its tip 7 mm.
+GRAVITY = {"vertical": (0.0, 0.0, -9.81), "horizontal": (-9.81, 0.0, 0.0)}
 
 
 class FlexibleGripperParams(RoundPegParams):
