@@ -18,8 +18,13 @@ TRIALS = "trials.jsonl"
 LOCK = ".lock"
 
 
+def label_slug(label: str) -> str:
+    """A strategy label as a file-name part: every character that is not a letter or digit becomes '_'."""
+    return "".join(c if c.isalnum() else "_" for c in label).strip("_")
+
+
 def trace_name(trial: int, label: str) -> str:
-    return f"trial-{trial}-{''.join(c if c.isalnum() else '_' for c in label).strip('_')}.csv"
+    return f"trial-{trial}-{label_slug(label)}.csv"
 
 
 class RunDirectory:

@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import math
-import re
 from pathlib import Path
 from typing import Any
 
@@ -12,9 +11,9 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from pih.report.car_tables import CAR, with_top_distance
+from pih.report.car_tables import CAR, success_attempt, with_top_distance
 from pih.report.summary import rows_frame
-from pih.store import trace_name
+from pih.store import label_slug, trace_name
 
 OUTCOMES = (  # the paper's colours: first, second, third success, failure
     ("first attempt", 1.0, "tab:blue", "o"),
@@ -24,20 +23,11 @@ OUTCOMES = (  # the paper's colours: first, second, third success, failure
 FAILURE_COLOUR = "tab:red"
 
 
-def _slug(label: str) -> str:
-    return re.sub(r"[^A-Za-z0-9.]+", "_", label).strip("_")
-
-
-def _outcome(group: pd.DataFrame) -> pd.Series:
-    attempt = group.get("success_attempt", pd.Series(np.nan, index=group.index)).astype(float)
-    return attempt.where(group["success"].astype(bool))
-
-
 def start_positions_figure(label: str, group: pd.DataFrame, target: Path) -> Path:
     """Figure 14: the top of the peg at the start, coloured by the attempt that succeeded; circles at 2 and 4 mm."""
     fig = Figure(figsize=(5.5, 5), layout="constrained")
     ax = fig.add_subplot()
-    outcome = _outcome(group)
+    outcome = success_attempt(group)
     for name, k, colour, marker in OUTCOMES:
         hit = outcome == k
         ax.scatter(group.loc[hit, "top_x_mm"], group.loc[hit, "top_y_mm"], c=colour, marker=marker, s=22, label=name)
@@ -56,7 +46,7 @@ def start_positions_figure(label: str, group: pd.DataFrame, target: Path) -> Pat
 def success_distribution_figure(label: str, group: pd.DataFrame, target: Path) -> Path:
     """Figure 15: share of trials by outcome, against the inclination (1° bins) and the top's distance (1 mm)."""
     fig = Figure(figsize=(10, 3.8), layout="constrained")
-    outcome = _outcome(group)
+    outcome = success_attempt(group)
     columns = [(name, colour, outcome == k) for name, k, colour, _ in OUTCOMES]
     columns.append(("failure", FAILURE_COLOUR, outcome.isna()))
     tilt = group.get("initial_error.tilt_deg", pd.Series(0.0, index=group.index)).fillna(0.0)
@@ -117,7 +107,7 @@ def write_car_figures(run_path: Path, rows: list[dict[str, Any]], manifest: dict
         if group["strategy_name"].iloc[0] != CAR:
             continue
         car_labels.append(str(label))
-        slug = _slug(str(label))
+        slug = label_slug(str(label))
         figures.append(start_positions_figure(str(label), group, run_path / f"fig14-start-{slug}.png"))
         figures.append(success_distribution_figure(str(label), group, run_path / f"fig15-outcome-{slug}.png"))
     hole_radius = float(campaign["scenario"]["geometry"].get("hole_diameter_mm", 0.0)) / 2

@@ -13,18 +13,11 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from pih.report.cells import num, pct
 from pih.report.stats import wilson_interval
 
 CAR = "car"
 CONTACT_ESTIMATE = "contact_estimate"
-
-
-def _pct(value: float | None) -> str:
-    return "–" if value is None or (isinstance(value, float) and math.isnan(value)) else f"{100 * value:.1f} %"
-
-
-def _num(value: float | None, unit: str = "") -> str:
-    return "–" if value is None or (isinstance(value, float) and math.isnan(value)) else f"{value:.2f}{unit}"
 
 
 def top_of_peg_xy_mm(frame: pd.DataFrame, peg_length_mm: float) -> tuple[pd.Series, pd.Series]:
@@ -42,7 +35,7 @@ def with_top_distance(frame: pd.DataFrame, campaign: dict[str, Any]) -> pd.DataF
     return frame.assign(top_x_mm=x, top_y_mm=y, top_distance_mm=np.hypot(x, y))
 
 
-def _attempt(group: pd.DataFrame) -> pd.Series:
+def success_attempt(group: pd.DataFrame) -> pd.Series:
     """The CaR attempt that succeeded (1, 2, 3), NaN for failures."""
     attempts = group.get("success_attempt", pd.Series(np.nan, index=group.index)).astype(float)
     return attempts.where(group["success"].astype(bool))
@@ -50,7 +43,7 @@ def _attempt(group: pd.DataFrame) -> pd.Series:
 
 def table_ii(group: pd.DataFrame) -> list[dict[str, Any]]:
     """Table II's rows and III-D's by-attempt figures for one CaR arm (`group` has top_distance_mm)."""
-    attempt = _attempt(group)
+    attempt = success_attempt(group)
     success = group["success"].astype(bool)
     n = len(group)
 
@@ -95,15 +88,15 @@ def table_ii_markdown(label: str, group: pd.DataFrame, reference: dict[str, Any]
     for row in rows:
         paper = reference.get(row["row"], {})
         rate = row["success_rate"]
-        cell = "–" if math.isnan(rate) else f"{_pct(rate)} [{_pct(row['ci_low'])}, {_pct(row['ci_high'])}]"
+        cell = "–" if math.isnan(rate) else f"{pct(rate)} [{pct(row['ci_low'])}, {pct(row['ci_high'])}]"
         trials = f"{row['successes']} of {row['trials']}" if math.isnan(rate) else str(row["trials"])
         lines.append(
-            f"| {row['row']} | {trials} | {cell} | {_pct(paper.get('success_rate'))} | "
-            f"{_num(row['mean_time_s'])} | {_num(paper.get('mean_time_s'))} |"
+            f"| {row['row']} | {trials} | {cell} | {pct(paper.get('success_rate'))} | "
+            f"{num(row['mean_time_s'])} | {num(paper.get('mean_time_s'))} |"
         )
     unmatched = sorted(set(reference) - {r["row"] for r in rows})
-    lines += [f"| {name} (paper only) | – | – | {_pct(reference[name].get('success_rate'))} | – | "
-              f"{_num(reference[name].get('mean_time_s'))} |" for name in unmatched]  # fmt: skip
+    lines += [f"| {name} (paper only) | – | – | {pct(reference[name].get('success_rate'))} | – | "
+              f"{num(reference[name].get('mean_time_s'))} |" for name in unmatched]  # fmt: skip
     return lines
 
 
@@ -129,9 +122,9 @@ def table_i_markdown(groups: list[tuple[str, pd.DataFrame]], reference: dict[str
         paper = reference.get(label, {})
         std = float(errors.std(ddof=1)) if len(errors) > 1 else math.nan
         lines.append(
-            f"| {label} | {len(errors)} of {len(group)} | {_num(float(errors.mean()) if len(errors) else math.nan)}"
-            f" | {_num(std)} | {_num(float(errors.max()) if len(errors) else math.nan)} | "
-            f"{_num(paper.get('mean_abs_error_deg'))} | {_num(paper.get('std_error_deg'))} |"
+            f"| {label} | {len(errors)} of {len(group)} | {num(float(errors.mean()) if len(errors) else math.nan)}"
+            f" | {num(std)} | {num(float(errors.max()) if len(errors) else math.nan)} | "
+            f"{num(paper.get('mean_abs_error_deg'))} | {num(paper.get('std_error_deg'))} |"
         )
     return lines
 

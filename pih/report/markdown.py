@@ -10,15 +10,8 @@ from typing import Any
 import pandas as pd
 
 from pih.report.car_tables import car_sections
+from pih.report.cells import num, pct
 from pih.report.summary import arm_labels, rows_frame
-
-
-def _pct(value: float) -> str:
-    return "–" if value is None or math.isnan(value) else f"{100 * value:.1f} %"
-
-
-def _sec(value: float) -> str:
-    return "–" if value is None or math.isnan(value) else f"{value:.2f}"
 
 
 def summary_table(summary: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
@@ -34,14 +27,14 @@ def summary_table(summary: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
     rows = []
     for r in summary.itertuples():
         cells = [r.strategy, str(r.trials)]
-        cells += [_pct(r.accuracy), _pct(r.paper_accuracy)] if with_accuracy else []
+        cells += [pct(r.accuracy), pct(r.paper_accuracy)] if with_accuracy else []
         cells += [
-            "–" if math.isnan(r.success_rate) else f"{_pct(r.success_rate)} [{_pct(r.ci_low)}, {_pct(r.ci_high)}]",
-            _pct(r.paper_success_rate),
-            _sec(r.mean_time_s),
-            _sec(r.median_time_s),
-            _sec(r.std_time_s),
-            _sec(r.paper_mean_time_s),
+            "–" if math.isnan(r.success_rate) else f"{pct(r.success_rate)} [{pct(r.ci_low)}, {pct(r.ci_high)}]",
+            pct(r.paper_success_rate),
+            num(r.mean_time_s),
+            num(r.median_time_s),
+            num(r.std_time_s),
+            num(r.paper_mean_time_s),
             f"{r.invalid}/{r.errors}",
         ]
         rows.append(cells)
