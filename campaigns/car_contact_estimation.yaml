@@ -23,9 +23,9 @@ variants:                        # Table I's rows: diameter, contact force, tilt
     params: {press_n: 10.0}
   - name: 40 mm, 20 N, 5°         # the rim of a 40 mm peg tilted 5° hangs 1.7 mm below its centre, and the
                                   # 0.5 kg peg sags the joint 0.75 mm (twice that while it settles): start higher
-    scenario: {geometry: {peg_diameter_mm: 40.0, hole_diameter_mm: 40.1}, rig: {approach_gap_mm: 4.5}}
+    scenario: {geometry: {peg_diameter_mm: 40.0, hole_diameter_mm: 40.1}, robot: {approach_gap_mm: 4.5}}
   - name: 16 mm, 20 N, 10°        # ... and 1.4 mm for a 16 mm peg at 10°, plus the joint's 0.6 mm sag
-    scenario: {rig: {approach_gap_mm: 3.0}}
+    scenario: {robot: {approach_gap_mm: 3.0}}
     initial_error: {orientation: {inclination_deg: 10.0}}
 reference:
   source: "Hayami et al. (paper 001), III-B and Table I"

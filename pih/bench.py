@@ -5,38 +5,49 @@ from __future__ import annotations
 import tempfile
 import time
 from collections.abc import Iterator
+from dataclasses import dataclass
 from pathlib import Path
 
 import mujoco
 import numpy as np
 
-from pih.campaign import plan, run_campaign
+from pih.config import CampaignSpec
+from pih.run.plan import plan
+from pih.run.runner import run_campaign
 from pih.sim.rig import Rig
-from pih.spec import load_campaign
 from pih.store import RunDirectory
 from pih.trial import TrialTask, run_trial, scene_for
 
 
 class RecordingRig(Rig):
-    """A rig that keeps the control vector of every physics step, so the same steps can be replayed bare."""
+    """A rig that keeps the control vector of every physics step (after the robot's control hooks wrote it),
+    so the same steps can be replayed bare."""
 
     def __init__(self, *args, **kwargs) -> None:
         super().__init__(*args, **kwargs)
         self.initial_qpos: np.ndarray | None = None
         self.controls: list[np.ndarray] = []
 
-    def _step(self) -> None:
+    def _advance(self) -> None:
         if self.initial_qpos is None:  # the state the trial's first step starts from
             self.initial_qpos = self.data.qpos.copy()
         self.controls.append(self.data.ctrl.copy())
-        super()._step()
+        super()._advance()
 
 
-def raw_step_seconds(task: TrialTask) -> tuple[float, int]:
+@dataclass
+class RawReplay:
+    seconds: float  # wall time of the bare steps
+    steps: int
+    reproduces: bool  # the bare replay ends in the trial's own final state, bit for bit
+
+
+def raw_step_seconds(task: TrialTask) -> RawReplay:
     """Wall time of bare mj_step over the very steps of the trial (same model, start and controls).
 
     This is the physics limit the rig's overhead is measured against: no sensor, no checks, no Python
-    control law, just the recorded control vector written before each step.
+    control law, just the recorded control vector written before each step. `reproduces` checks that the
+    replay is the trial's physics: its final state equals the trial's.
     """
     recorded: list[RecordingRig] = []
 
@@ -44,9 +55,9 @@ def raw_step_seconds(task: TrialTask) -> tuple[float, int]:
         recorded.append(RecordingRig(*args, **kwargs))
         return recorded[-1]
 
-    row = run_trial(task, rig_class=factory)  # type: ignore[arg-type]
-    if row["status"] != "ok":
-        raise RuntimeError(f"the recorded trial did not run cleanly: {row['reason']}")
+    result = run_trial(task, rig_class=factory)  # type: ignore[arg-type]
+    if result.row["status"] != "ok":
+        raise RuntimeError(f"the recorded trial did not run cleanly: {result.row['reason']}")
     rig = recorded[0]
     model = scene_for(task.scenario).model
     data = mujoco.MjData(model)
@@ -57,22 +68,28 @@ def raw_step_seconds(task: TrialTask) -> tuple[float, int]:
     for ctrl in controls:
         data.ctrl[:] = ctrl
         mujoco.mj_step(model, data)
-    return time.perf_counter() - start, len(controls)
+    seconds = time.perf_counter() - start
+    reproduces = bool(np.array_equal(data.qpos, rig.data.qpos) and np.array_equal(data.qvel, rig.data.qvel))
+    return RawReplay(seconds, len(controls), reproduces)
 
 
-def bench_campaign(path: Path, *, trials: int, jobs: int) -> Iterator[str]:
-    spec = load_campaign(path, trials=trials)
+def bench_campaign(spec: CampaignSpec, *, jobs: int) -> Iterator[str]:
+    """Lines of the report: real-time factor on one core, overhead over raw stepping, --jobs scaling."""
     tasks = plan(spec)
     run_trial(tasks[0])  # warm: build the scene, import everything
     sim = wall = raw = 0.0
+    reproduced = 0
     for task in tasks:
-        row = run_trial(task)
+        row = run_trial(task).row
         sim += row["time_s"]
         wall += row["wall_s"]
-        raw += raw_step_seconds(task)[0]
+        replay = raw_step_seconds(task)
+        raw += replay.seconds
+        reproduced += replay.reproduces
     yield f"campaign {spec.name}: {len(tasks)} trials, {sim:.1f} simulated s"
     yield f"real-time factor (one core): {sim / wall:.2f}  (goal >= 5)"
     yield f"overhead over raw mj_step, same model and step count: {wall / raw:.2f}x  (goal <= 1.3x)"
+    yield f"raw replays that end in the trial's own final state: {reproduced} of {len(tasks)}"
     rates = {}
     for n in (1, jobs):
         with tempfile.TemporaryDirectory() as tmp:

@@ -2,9 +2,23 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 
 class InputError(Exception):
     """Wrong input (bad YAML, unknown name, missing file): the CLI prints it and exits 2, writing nothing."""
+
+
+class ModelFileError(InputError):
+    """A model file a campaign names is unusable (altered, trained on another scenario, corrupt card)."""
+
+    def __init__(self, path: Path, message: str) -> None:
+        super().__init__(message)
+        self.path = path
+
+
+class MissingModel(ModelFileError):
+    """A model file a campaign names is not there yet: `pih train` makes it (`pih validate` only warns)."""
 
 
 class CheckFailed(Exception):

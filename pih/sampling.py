@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from pih.spec import AzimuthSweep, Fixed, InitialErrorSpec, Normal, UniformDisc, UniformSquare
+from pih.config import AzimuthSweep, Fixed, InitialErrorSpec, Normal, UniformDisc, UniformSquare
 
 
 def sample_initial_error(spec: InitialErrorSpec, rng: np.random.Generator, trial: int = 0) -> dict[str, float]:

@@ -1,7 +1,13 @@
 """Seeds per DESIGN.md section 6: every trial's seed comes from the campaign seed and its index alone.
 
-The starting-error generator depends only on the trial seed, so every strategy sees the same start at
-trial i; the strategy-and-sensor generator also depends on the strategy label. No global random state.
+From a trial's seed, `SeedSequence` spawn keys give independent streams:
+- (0,): the starting error, shared by every strategy, so every strategy sees the same start at trial i;
+- (1, crc32(label), crc32(sensor)): one sensor's noise in one strategy's trial, so adding a sensor (a camera)
+  shifts no other sensor's noise. The sensor named `wrist` (the F/T sensor of every scenario pih has shipped)
+  keeps the key it always had, (1, crc32(label)), so rows recorded before sensors had streams of their own
+  replay bit for bit;
+- (2, crc32(label)): the strategy's own choices (`run(rig, rng)`), apart from every sensor.
+No global random state.
 """
 
 from __future__ import annotations
@@ -10,7 +16,8 @@ import zlib
 
 import numpy as np
 
-_ERRORS, _STRATEGY = 0, 1
+_ERRORS, _NOISE, _STRATEGY = 0, 1, 2
+FIRST_SENSOR_NAME = "wrist"  # keeps the stream it had when it was the only sensor: (1, crc32(label))
 
 
 def trial_seed(campaign_seed: int, trial: int) -> int:
@@ -24,6 +31,18 @@ def error_rng(seed: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(_ERRORS,)))
 
 
+def sensor_rng(seed: int, label: str, sensor: str) -> np.random.Generator:
+    """Generator for one sensor's noise in one strategy's trial."""
+    key: tuple[int, ...] = (_NOISE, _crc(label))
+    if sensor != FIRST_SENSOR_NAME:
+        key += (_crc(sensor),)
+    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=key))
+
+
 def strategy_rng(seed: int, label: str) -> np.random.Generator:
-    """Generator for the strategy's own choices and the sensor noise of one strategy's trial."""
-    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(_STRATEGY, zlib.crc32(label.encode()))))
+    """Generator for the strategy's own random choices in one trial."""
+    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(_STRATEGY, _crc(label))))
+
+
+def _crc(text: str) -> int:
+    return zlib.crc32(text.encode())

@@ -1,19 +1,27 @@
-"""Run one trial: build (or reuse) the scene, start the rig at the sampled error, run the strategy, make the row."""
+"""Run one trial: build (or reuse) the scene, start the robot at the sampled error, run the strategy, make the row.
+
+This is the one place that joins scene, sensors, robot and strategy (`open_rig` is shared with dataset
+collection). The row's ground-truth and contract fields are written last, after the strategy is done; a
+strategy that writes one of them (through `Outcome.info` or the rig's notes) gets an `error` row. Traces leave
+the trial as artifacts, never inside the row.
+"""
 
 from __future__ import annotations
 
 import time
 import traceback
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
-from pih.seeding import strategy_rng
+from pih.config import LimitsSpec, ScenarioSpec, StrategySpec, spec_hash
+from pih.rows import Row, is_reserved
+from pih.seeding import sensor_rng, strategy_rng
 from pih.sim.rig import InvalidSimulation, Rig, TrialStop
+from pih.sim.robots import ROBOTS, Robot
 from pih.sim.scenes import BuiltScene, build_scene
-from pih.spec import LimitsSpec, ScenarioSpec, StrategySpec, spec_hash
+from pih.sim.sensors import SENSORS, Sensor
+from pih.store import Artifact, trace_name
 from pih.strategies import STRATEGIES
-
-MM = 1e-3
 
 
 @dataclass(frozen=True)
@@ -34,6 +42,12 @@ class TrialTask:
         return self.trial, self.strategy.label
 
 
+@dataclass
+class TrialResult:
+    row: Row
+    artifacts: list[Artifact] = field(default_factory=list)
+
+
 _SCENES: dict[str, BuiltScene] = {}
 
 
@@ -45,16 +59,41 @@ def scene_for(scenario: ScenarioSpec) -> BuiltScene:
     return _SCENES[key]
 
 
-def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig] = Rig) -> dict[str, Any]:
-    """The trial's row (DESIGN.md section 3); with `trace` (default: the task's), `_trace` holds its time series.
+def open_rig(
+    scenario: ScenarioSpec,
+    *,
+    limits: LimitsSpec,
+    seed: int,
+    label: str,
+    trace: bool = False,
+    rig_class: type[Rig] = Rig,
+) -> tuple[Rig, Robot]:
+    """A fresh rig on the scenario's scene, its sensors each with its own noise stream, and the robot on it.
 
-    `rig_class` lets a benchmark substitute an instrumented rig; campaigns always use `Rig`.
+    `rig_class` lets a benchmark substitute an instrumented rig; trials always use `Rig`.
     """
+    scene = scene_for(scenario)
+    sensors: dict[str, Sensor] = {}
+    for name, sensor in scenario.sensors.items():
+        cls = SENSORS.get(sensor.kind)
+        params = cls.Params.model_validate(sensor.params)
+        sensors[name] = cls(scene.model, name=name, params=params, rng=sensor_rng(seed, label, name))
+    rig = rig_class(scene, sensors=sensors, limits=limits, validity=scenario.validity, trace=trace)
+    robot_cls = ROBOTS.get(scenario.robot.kind)
+    return rig, robot_cls(rig, robot_cls.Params.model_validate(scenario.robot.params), sensors)
+
+
+_NO_RIG = {"time_s": 0.0, "finite": True, "max_penetration_mm": 0.0}
+
+
+def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig] = Rig) -> TrialResult:
+    """The trial's row (DESIGN.md section 3) and, with `trace` (default: the task's), its time series."""
     wall_start = time.perf_counter()
     trace = task.trace if trace is None else trace
-    row: dict[str, Any] = {
+    label = task.strategy.label
+    row: Row = {
         "trial": task.trial,
-        "strategy": task.strategy.label,
+        "strategy": label,
         "strategy_name": task.strategy.name,
         **({"variant": task.variant} if task.variant is not None else {}),
         "seed": task.seed,
@@ -63,24 +102,11 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
     rig: Rig | None = None
     status, success, reason, info = "ok", False, "", {}
     try:
-        scene = scene_for(task.scenario)
-        rng = strategy_rng(task.seed, task.strategy.label)
-        rig = rig_class(
-            scene,
-            rig=task.scenario.rig,
-            sensor=task.scenario.sensor,
-            limits=task.limits,
-            rng=rng,
-            trace=trace,
-        )
-        rig.start(
-            x_m=task.initial_error["x_mm"] * MM,
-            y_m=task.initial_error["y_mm"] * MM,
-            tilt_azimuth_deg=task.initial_error.get("tilt_azimuth_deg", 0.0),
-            tilt_deg=task.initial_error.get("tilt_deg", 0.0),
-        )
+        rig, robot = open_rig(task.scenario, limits=task.limits, seed=task.seed, label=label, trace=trace,
+                              rig_class=rig_class)  # fmt: skip
+        robot.place(task.initial_error)
         strategy = STRATEGIES.get(task.strategy.name).from_dict(task.strategy.params)
-        outcome = strategy.run(rig, rng)
+        outcome = strategy.run(robot, strategy_rng(task.seed, label))
         reason, info = outcome.reason, outcome.info
         success = rig.is_inserted()
         if outcome.finished and not success:
@@ -92,26 +118,20 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
     except Exception as exc:  # a bug in a strategy or scene must not end the campaign
         status = "error"
         reason = f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=-3)}"
+    own: dict[str, Any] = {**(rig.notes if rig is not None else {}), **info}  # notes survive a stop
+    claimed = sorted(k for k in own if is_reserved(k))
+    if claimed:
+        status, success = "error", False
+        reason = (
+            f"strategy {task.strategy.name!r} wrote the row field(s) {', '.join(map(repr, claimed))}, which only the "
+            "trial machinery writes (success and the physics are ground truth); give the strategy's own fields "
+            "names of their own"
+        )
+    row.update({k: v for k, v in own.items() if k not in claimed})
     row.update(status=status, success=bool(success and status == "ok"), reason=reason)
-    row.update(_physics_fields(rig))
-    row.update(rig.record if rig is not None else {})  # what the strategy noted so far, even if it was stopped
-    row.update(info)
+    row.update(rig.ground_truth() if rig is not None else _NO_RIG)
     row["wall_s"] = time.perf_counter() - wall_start
+    artifacts = []
     if trace and rig is not None and rig.trace is not None:
-        row["_trace"] = rig.trace
-    return row
-
-
-def _physics_fields(rig: Rig | None) -> dict[str, Any]:
-    if rig is None:
-        return {"time_s": 0.0, "finite": True, "max_penetration_mm": 0.0}
-    x, y = rig.true_offset()
-    return {
-        "time_s": rig.time,
-        "final_offset_mm": (x**2 + y**2) ** 0.5 / MM,
-        "final_depth_mm": (rig.facts.surface_z_m - rig.tip_z()) / MM,
-        "max_penetration_mm": rig.max_penetration_m / MM,
-        "finite": rig.finite,
-        "max_force_n": rig.max_force_n,
-        "max_moment_nm": rig.max_moment_nm,
-    }
+        artifacts.append(Artifact("traces", trace_name(task.trial, label), rig.trace.to_csv()))
+    return TrialResult(row, artifacts)

@@ -1,4 +1,5 @@
-"""Shared fixtures: a small real campaign written into a temporary folder, using the repo's configs."""
+"""Shared fixtures: a small real campaign written into a temporary folder, using the repo's configs; the tiny
+classifiers every test that needs a model shares; a carriage on a scenario for physics tests."""
 
 from __future__ import annotations
 
@@ -68,7 +69,7 @@ def tiny_models(tmp_path_factory: pytest.TempPathFactory):
 
     from pih.learn.config import TrainingSpec
     from pih.learn.train import train_models
-    from pih.spec import load_spec
+    from pih.load import load_spec
 
     os.environ["PIH_CONFIGS"] = str(REPO / "configs")
     folder = tmp_path_factory.mktemp("tiny_models")
@@ -77,3 +78,20 @@ def tiny_models(tmp_path_factory: pytest.TempPathFactory):
     spec = load_spec(path, TrainingSpec)
     dataset, models = train_models(spec, out=folder, jobs=2, source=str(path))
     return spec, dataset, {m.result.method: m for m in models}
+
+
+def open_carriage(scenario, *, budget_s: float = 10.0, seed: int = 0, label: str = "test"):
+    """A fresh rig and carriage on `scenario` (the path every trial takes), for physics tests."""
+    from pih.config import LimitsSpec
+    from pih.trial import open_rig
+
+    return open_rig(scenario, limits=LimitsSpec(time_budget_s=budget_s), seed=seed, label=label)
+
+
+def without_noise(scenario):
+    """The scenario with its wrist sensor's noise and bias switched off (its filter kept)."""
+    wrist = scenario.sensors["wrist"]
+    quiet = {**wrist.params, "noise_force_n": 0.0, "noise_moment_nm": 0.0}
+    from pih.config import SensorSpec
+
+    return scenario.model_copy(update={"sensors": {"wrist": SensorSpec(kind=wrist.kind, **quiet)}})

@@ -1,18 +1,41 @@
-"""The benchmark's raw-stepping baseline replays the very steps of a trial (a measurement, not a timed test)."""
+"""The benchmark measures the trial's own physics: its bare replay ends where the trial ended (a measurement,
+not a timed test: nothing here asserts a speed)."""
 
 from __future__ import annotations
 
+import re
+
+import pytest
+from typer.testing import CliRunner
+
 from pih.bench import raw_step_seconds
-from pih.campaign import plan
-from pih.spec import load_campaign
+from pih.cli import app
+from pih.load import load_campaign
+from pih.run.plan import plan
 from pih.trial import run_trial
 from tests.conftest import small_campaign
 
 
-def test_raw_baseline_replays_every_step_of_the_trial(write_campaign) -> None:
-    task = plan(load_campaign(write_campaign(small_campaign(trials=1))))[0]
-    seconds, steps = raw_step_seconds(task)
-    row = run_trial(task)
-    tare_steps = round(task.scenario.sensor.tare_s / task.scenario.physics.timestep_s)
-    assert steps == round(row["time_s"] / task.scenario.physics.timestep_s) + tare_steps
-    assert seconds > 0
+@pytest.mark.parametrize("scenario", ["round_60mm", "car_16mm"])
+def test_raw_baseline_replays_every_step_of_the_trial(write_campaign, scenario: str) -> None:
+    strategy = "car" if scenario == "car_16mm" else "spiral_60mm"
+    data = small_campaign(trials=1, scenario=scenario, strategies=[strategy], reference=None,
+                          limits={"time_budget_s": 1.5})  # fmt: skip
+    task = plan(load_campaign(write_campaign(data)))[0]
+    replay = raw_step_seconds(task)
+    row = run_trial(task).row
+    dt = task.scenario.physics.timestep_s
+    tare_steps = round(task.scenario.sensors["wrist"].params["tare_s"] / dt)
+    assert replay.steps >= round(row["time_s"] / dt) + tare_steps  # a soft tool settles more than one tare
+    assert replay.reproduces, "bare mj_step over the recorded controls must end in the trial's own final state"
+    assert replay.seconds > 0
+
+
+def test_bench_command_reports_every_figure(write_campaign) -> None:
+    result = CliRunner().invoke(app, ["bench", str(write_campaign(small_campaign(trials=2))), "--trials", "2"])
+    assert result.exit_code == 0, result.output
+    text = result.stdout
+    assert float(re.search(r"real-time factor \(one core\): ([\d.]+)", text).group(1)) > 0
+    assert float(re.search(r"overhead over raw mj_step.*: ([\d.]+)x", text).group(1)) > 0
+    assert "raw replays that end in the trial's own final state: 2 of 2" in text
+    assert re.search(r"--jobs 2 [\d.]+: [\d.]+x", text)

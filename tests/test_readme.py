@@ -5,8 +5,8 @@ from __future__ import annotations
 import dataclasses
 import re
 
-from pih.campaign import plan
-from pih.spec import load_campaign
+from pih.load import load_campaign
+from pih.run.plan import plan
 from pih.strategies import STRATEGIES
 from pih.trial import run_trial
 from tests.conftest import REPO, small_campaign
@@ -25,7 +25,7 @@ def test_plugin_example_runs(write_campaign) -> None:
         data = small_campaign(trials=1, reference=None, strategies=[{"name": "line_search"}])
         task = plan(load_campaign(write_campaign(data)))[0]
         task = dataclasses.replace(task, initial_error={"x_mm": -0.2, "y_mm": 0.0})
-        row = run_trial(task)
+        row = run_trial(task).row
         assert row["status"] == "ok" and row["success"], row["reason"]
     finally:
         STRATEGIES.reload()

@@ -1,9 +1,8 @@
-"""Strategy registry: entry points (a third-party plugin), duplicates, unknown names."""
+"""Strategy registry: entry points (a third-party plugin), duplicates, ambiguous names, unknown names."""
 
 from __future__ import annotations
 
 import sys
-import textwrap
 from pathlib import Path
 
 import pytest
@@ -12,33 +11,36 @@ from pih.errors import InputError
 from pih.registry import Registry
 from pih.strategies import STRATEGIES, Strategy
 
+WIGGLE = '''
+from pih.strategies import Outcome, Strategy, StrategyParams
+
+class WiggleParams(StrategyParams):
+    press_n: float = 5.0
+
+class Wiggle(Strategy):
+    """Press, then give up: the smallest plugin there is."""
+    name = "wiggle"
+    Params = WiggleParams
+
+    def run(self, rig, rng):
+        rig.touch_down(self.params.press_n)
+        return Outcome(False, "wiggle never searches")
+'''
+
+
+def install_fake_distribution(folder: Path, dist: str, module: str, entries: str) -> None:
+    """A module and an installed-looking distribution (dist-info with entry points) on sys.path."""
+    (folder / f"{module}.py").write_text(WIGGLE)
+    info = folder / f"{dist.replace('-', '_')}-1.0.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text(f"Metadata-Version: 2.1\nName: {dist}\nVersion: 1.0\n")
+    (info / "entry_points.txt").write_text(entries)
+
 
 @pytest.fixture
 def plugin_package(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
     """An installed-looking distribution `pih-wiggle` whose entry point registers strategy `wiggle`."""
-    (tmp_path / "pih_wiggle.py").write_text(
-        textwrap.dedent(
-            '''
-            from pih.strategies import Outcome, Strategy, StrategyParams
-
-            class WiggleParams(StrategyParams):
-                press_n: float = 5.0
-
-            class Wiggle(Strategy):
-                """Press, then give up: the smallest plugin there is."""
-                name = "wiggle"
-                Params = WiggleParams
-
-                def run(self, rig, rng):
-                    rig.touch_down(self.params.press_n)
-                    return Outcome(False, "wiggle never searches")
-            '''
-        )
-    )
-    dist = tmp_path / "pih_wiggle-1.0.dist-info"
-    dist.mkdir()
-    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: pih-wiggle\nVersion: 1.0\n")
-    (dist / "entry_points.txt").write_text("[pih.strategies]\nwiggle = pih_wiggle:Wiggle\n")
+    install_fake_distribution(tmp_path, "pih-wiggle", "pih_wiggle", "[pih.strategies]\nwiggle = pih_wiggle:Wiggle\n")
     monkeypatch.syspath_prepend(str(tmp_path))
     STRATEGIES.reload()
     yield
@@ -82,3 +84,40 @@ def test_duplicate_name_is_rejected() -> None:
 def test_unknown_name_lists_known() -> None:
     with pytest.raises(InputError, match=r"unknown strategy 'spirall' \(did you mean 'spiral'\?\); known: .*spiral"):
         STRATEGIES.get("spirall")
+
+
+@pytest.fixture
+def two_distributions_offer_wiggle(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
+    for dist, module in (("pih-wiggle", "pih_wiggle"), ("other-wiggle", "other_wiggle")):
+        install_fake_distribution(tmp_path, dist, module, f"[pih.strategies]\nwiggle = {module}:Wiggle\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    STRATEGIES.reload()
+    yield
+    for module in ("pih_wiggle", "other_wiggle"):
+        sys.modules.pop(module, None)
+    STRATEGIES.reload()
+
+
+def test_a_name_two_distributions_offer_is_refused_alone(two_distributions_offer_wiggle, write_campaign) -> None:
+    from typer.testing import CliRunner
+
+    from pih.cli import app
+    from tests.conftest import small_campaign
+
+    with pytest.raises(InputError, match=r"'wiggle' is offered by 2 installed distributions: .*pih-wiggle 1.0"):
+        STRATEGIES.get("wiggle")
+    assert STRATEGIES.get("spiral").name == "spiral"  # every other name still works
+    listed = CliRunner().invoke(app, ["list", "strategies"])
+    assert listed.exit_code == 0
+    assert "wiggle: AMBIGUOUS, offered by" in listed.stdout and "other-wiggle 1.0" in listed.stdout
+    assert "spiral: Press the peg" in listed.stdout
+    runner = CliRunner()
+    assert runner.invoke(app, ["validate", str(write_campaign(small_campaign(), "ok.yaml"))]).exit_code == 0
+    bad = runner.invoke(app, ["validate", str(write_campaign(small_campaign(strategies=[{"name": "wiggle"}])))])
+    assert bad.exit_code == 2 and "strategies[0].name" in bad.stderr and "pih-wiggle" in bad.stderr
+
+
+def test_a_plugin_is_imported_only_when_asked_for(plugin_package) -> None:
+    assert "wiggle" in STRATEGIES.names() and "pih_wiggle" not in sys.modules
+    STRATEGIES.get("wiggle")
+    assert "pih_wiggle" in sys.modules

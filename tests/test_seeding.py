@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
-from pih.campaign import plan
-from pih.seeding import error_rng, strategy_rng, trial_seed
-from pih.spec import load_campaign
+import zlib
+
+import numpy as np
+
+from pih.load import load_campaign
+from pih.run.plan import plan
+from pih.seeding import error_rng, sensor_rng, strategy_rng, trial_seed
 from tests.conftest import REPO
 
 
@@ -20,6 +24,17 @@ def test_generators_differ_by_role_and_label() -> None:
     assert error_rng(seed).random() == error_rng(seed).random()
     assert strategy_rng(seed, "a").random() != strategy_rng(seed, "b").random()
     assert error_rng(seed).random() != strategy_rng(seed, "a").random()
+
+
+def test_every_sensor_has_its_own_stream_and_the_wrist_keeps_its_old_one() -> None:
+    seed = trial_seed(1, 0)
+    wrist, camera = sensor_rng(seed, "a", "wrist").random(), sensor_rng(seed, "a", "camera").random()
+    assert wrist != camera != sensor_rng(seed, "a", "camera_2").random()
+    assert sensor_rng(seed, "a", "camera").random() == camera  # adding or removing another sensor changes nothing
+    assert strategy_rng(seed, "a").random() not in (wrist, camera)
+    # the wrist F/T sensor draws what it drew when it shared one stream with its strategy (golden rows replay)
+    old = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(1, zlib.crc32(b"a")))).random()
+    assert wrist == old
 
 
 def test_every_strategy_gets_the_same_start_and_selection_does_not_shift_seeds() -> None:

@@ -16,21 +16,38 @@ def test_rows_round_trip_and_truncated_tail_is_repaired(tmp_path: Path) -> None:
     run.append({"trial": 0, "strategy": "a", "time_s": 0.1 + 0.2})
     run.append({"trial": 1, "strategy": "a", "time_s": 1e-300})
     with run.trials_path.open("a") as handle:
-        handle.write('{"trial": 2, "strat')  # a kill in the middle of a write
-    rows, truncated = run.read_rows()
-    assert truncated and [r["trial"] for r in rows] == [0, 1]
+        handle.write('{"trial": 2, "strategy": "a \\"fast\\"", "fin')  # a kill in the middle of a write
+    rows, cut = run.read_rows()
+    assert cut is not None and [r["trial"] for r in rows] == [0, 1]
+    assert (cut.line, cut.trial, cut.strategy) == (3, 2, 'a "fast"')
+    assert cut.describe() == "line 3, trial 2 of 'a \"fast\"'"
     assert rows[0]["time_s"] == 0.1 + 0.2  # floats survive bit for bit
-    rows, truncated = run.read_rows(repair=True)
-    assert truncated
-    assert run.read_rows() == (rows, False)
+    rows, cut = run.read_rows(repair=True)
+    assert cut is not None
+    assert run.read_rows() == (rows, None)
     assert run.trials_path.read_text().count("\n") == 2
+
+
+def test_rows_start_with_trial_and_strategy(tmp_path: Path) -> None:
+    run = RunDirectory(tmp_path)
+    run.append({"wall_s": 1.0, "success": True, "strategy": "s", "trial": 7})
+    assert run.trials_path.read_text().startswith('{"trial": 7, "strategy": "s", "success": true')
+
+
+def test_artifacts_go_to_their_folder_and_nowhere_else(tmp_path: Path) -> None:
+    from pih.store import Artifact
+
+    run = RunDirectory(tmp_path)
+    assert run.write_artifact(Artifact("traces", "trial-0-a.csv", b"t_s\n0\n")) == tmp_path / "traces" / "trial-0-a.csv"
+    with pytest.raises(ValueError, match="not a file name"):
+        run.write_artifact(Artifact("traces", "../manifest.json", b"{}"))
 
 
 def test_corrupt_middle_line_is_an_input_error_and_nothing_changes(tmp_path: Path) -> None:
     run = RunDirectory(tmp_path)
     run.trials_path.write_text('{"trial": 0, "strategy": "a"}\nnot json\n{"trial": 1, "strategy": "a"}\n')
     before = run.trials_path.read_bytes()
-    with pytest.raises(InputError, match=r"trials.jsonl:2: corrupt trial row"):
+    with pytest.raises(InputError, match=r"trials.jsonl:2: corrupt trial row.*delete line 2 \(sed -i '2d' .*--resume"):
         run.read_rows(repair=True)
     assert run.trials_path.read_bytes() == before
 

@@ -29,7 +29,8 @@ geometry:
   sensor_to_joint_mm: 95.7       # paper 001, II-A
   joint_to_palm_mm: 55.7         # paper 001, II-A
   actuator_mass_kg: 0.3          # not stated: the palm's actuator unit, centred on the joint (paper 001, II-A)
-rig:
+robot:                           # what holds the peg (pih.robots)
+  kind: carriage
   servo_stiffness_n_per_m: 1.0e+5 # robot arm tool-point stiffness; the flexible joint is 30-100x softer
   servo_damping_ratio: 1.0
   axial_damping_n_s_per_m: 1000  # free approach speed = force / damping
@@ -38,9 +39,12 @@ rig:
   press_ramp_s: 0.2              # the soft joint (7.15 N/mm axially) needs a slower ramp than a rigid wrist
   spin_ramp_s: 0.2               # not stated: the palm servo reaches speed in 0.2 s; a step in speed kicked the
                                  # peg off the plate through the joint's soft torsion (3.41 N·m/rad)
+sensors:                         # name -> kind and its keys (pih.sensors)
+  wrist:                         # the F/T sensor at the wrist
+    kind: wrench
+    sample_period_s: 0.01        # paper 001, III: the Leptrino sensor samples every 10 ms
+    noise_force_n: 0.02          # not stated: a few counts of a 6-axis sensor of this size
+    noise_moment_nm: 0.0005      # not stated: as above
+    tare_s: 0.3                  # the joint settles under the tool's weight before the sensor is zeroed
+validity:
   max_penetration_fraction: 0.2
-sensor:
-  sample_period_s: 0.01          # paper 001, III: the Leptrino sensor samples every 10 ms
-  noise_force_n: 0.02            # not stated: a few counts of a 6-axis sensor of this size
-  noise_moment_nm: 0.0005        # not stated: as above
-  tare_s: 0.3                    # the joint settles under the tool's weight before the sensor is zeroed

@@ -23,17 +23,21 @@ geometry:
                                  # stage, not this one, turns it in)
   keyway_width_mm: 18.05         # paper 000, II-A: 0.05 mm circumferential tolerance to the key
   keyway_depth_mm: 4.4           # not stated: DIN 6885 hub keyway depth t2 for an 18x11 key
-rig:
+robot:                           # what holds the peg (pih.robots)
+  kind: carriage
   servo_stiffness_n_per_m: 1.0e+5 # an industrial arm's tool-point stiffness is 1e5-1e6 N/m
   servo_damping_ratio: 1.0
   axial_damping_n_s_per_m: 1000  # free approach speed = force / damping
   approach_gap_mm: 0.5
   touch_force_n: 2.0
   press_ramp_s: 0.1
+sensors:                         # name -> kind and its keys (pih.sensors)
+  wrist:                         # the F/T sensor at the wrist
+    kind: wrench
+    sample_period_s: 0.001       # 1 kHz F/T stream
+    noise_force_n: 0.0682        # paper 000, III-A.1: ATI Omega160 accuracy, as 1 sigma
+    noise_moment_nm: 0.0076      # paper 000, III-A.1
+    lowpass_hz: 50.0             # not stated: as in round_60mm
+    tare_s: 0.05
+validity:
   max_penetration_fraction: 0.2
-sensor:
-  sample_period_s: 0.001         # 1 kHz F/T stream
-  noise_force_n: 0.0682          # paper 000, III-A.1: ATI Omega160 accuracy, as 1 sigma
-  noise_moment_nm: 0.0076        # paper 000, III-A.1
-  lowpass_hz: 50.0               # not stated: as in round_60mm
-  tare_s: 0.05

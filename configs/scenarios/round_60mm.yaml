@@ -14,17 +14,21 @@ geometry:
   polygon_error_um: 10.0         # hole polygon within 10 µm of the circle: 1/5 of the radial clearance
   friction: 0.3                  # not stated: steel on machined steel with light oil, between 0.15 and 0.5
   insertion_depth_mm: 2.0        # not stated: 40x the clearance, unambiguous for "the peg is in"
-rig:
+robot:                           # what holds the peg (pih.robots)
+  kind: carriage
   servo_stiffness_n_per_m: 1.0e+5 # an industrial arm's tool-point stiffness is 1e5-1e6 N/m
   servo_damping_ratio: 1.0       # critically damped in the plane
   axial_damping_n_s_per_m: 1000  # free approach speed = force / damping: 10 mm/s at 10 N, 2 mm/s at touch
   approach_gap_mm: 0.5           # start 0.5 mm above the surface
   touch_force_n: 2.0             # gentle first contact; a dropped peg kicked 30 N in the measurements
   press_ramp_s: 0.1              # then ramp to the strategy's press force
+sensors:                         # name -> kind and its keys (pih.sensors)
+  wrist:                         # the F/T sensor at the wrist
+    kind: wrench
+    sample_period_s: 0.001       # 1 kHz F/T stream, the control rate
+    noise_force_n: 0.0682        # paper 000, III-A.1: ATI Omega160 accuracy, used as 1 sigma
+    noise_moment_nm: 0.0076      # paper 000, III-A.1
+    lowpass_hz: 50.0             # not stated: keeps the 20 ms reaction a safety stop needs, cuts noise 2.5x
+    tare_s: 0.05                 # the sensor is zeroed on 50 samples with the peg hanging free
+validity:
   max_penetration_fraction: 0.2  # a trial penetrating more than 10 µm (0.2 x 50 µm) is invalid
-sensor:
-  sample_period_s: 0.001         # 1 kHz F/T stream, the control rate
-  noise_force_n: 0.0682          # paper 000, III-A.1: ATI Omega160 accuracy, used as 1 sigma
-  noise_moment_nm: 0.0076        # paper 000, III-A.1
-  lowpass_hz: 50.0               # not stated: keeps the 20 ms reaction a safety stop needs, cuts noise 2.5x
-  tare_s: 0.05                   # the sensor is zeroed on 50 samples with the peg hanging free

@@ -3,7 +3,7 @@
 name: position_vector
 label: Position vector (GS-SVM)
 params:
-  classifier: models/huang_circular/grid_svm.joblib   # written by: pih train configs/training/huang_circular.yaml
+  classifier: huang_circular/grid_svm.joblib   # in the models folder; written by: pih train configs/training/huang_circular.yaml
   move_speed_mm_s: 2.0     # as the spiral: a pass within the clearance lasts long enough for the peg to sink
   drop_mm: 0.2             # hole detected by the axial drop, as for the spiral
   max_classifications: 40  # not stated: ~10x the steps a 0.6 mm start needs; then the trial fails

@@ -4,7 +4,7 @@ name: huang_circular
 description: RBF-SVM deviation-domain classifiers for the 60 mm keyed peg, tuned by GA, PSO and grid search.
 seed: 2023
 scenario: keyed_60mm
-out: models/huang_circular
+out: huang_circular             # inside the models folder (models/, or --models DIR / $PIH_MODELS)
 domains:
   coincidence_mm: 0.05           # paper 000, III-A.2: coincidence domain diameter 0.1 mm
   small_mm: 0.3                  # paper 000: small deviation domain diameter 0.6 mm

@@ -1,28 +1,28 @@
-"""The `pih` command: a Typer app with one module per command group."""
+"""The `pih` command: a Typer app (`pih.cli.app`) with one module per command group.
+
+`main` keeps start-up light (each command imports what it needs when it runs) and turns a Ctrl-C that lands
+before a command has started into a clean exit 130 instead of a traceback.
+"""
 
 from __future__ import annotations
 
-import typer
-
-from pih.cli import bench, listing, report, run, train, validate
-
-app = typer.Typer(
-    name="pih",
-    help=(
-        "Run peg-in-hole search strategies through randomized MuJoCo campaigns and compare them with the papers.\n\n"
-        "Example: pih run campaign campaigns/quickstart.yaml"
-    ),
-    no_args_is_help=True,
-    add_completion=False,
-    rich_markup_mode=None,
-)
-app.add_typer(run.app, name="run")
-app.command("report")(report.report)
-app.command("validate")(validate.validate)
-app.command("list")(listing.list_items)
-app.command("train")(train.train)
-app.command("bench")(bench.bench)
+import sys
+from typing import Any
 
 
 def main() -> None:
-    app()
+    try:
+        from pih.cli.commands import app
+
+        app()
+    except KeyboardInterrupt:
+        sys.stderr.write("interrupted: nothing was written\n")
+        raise SystemExit(130) from None
+
+
+def __getattr__(name: str) -> Any:
+    if name == "app":
+        from pih.cli.commands import app
+
+        return app
+    raise AttributeError(name)

@@ -1,19 +1,20 @@
-"""What every command shares: the exit-code contract and the output consoles."""
+"""What every command shares: the exit-code contract, the output consoles, and the shared options."""
 
 from __future__ import annotations
 
 import functools
 from collections.abc import Callable
-from typing import ParamSpec, TypeVar
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, ParamSpec, TypeVar
 
-import pandas as pd
 import typer
 from rich.console import Console
-from rich.table import Table
-from rich.text import Text
+from typer.core import TyperCommand
 
 from pih.errors import CheckFailed, InputError
-from pih.report.markdown import summary_table
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 P = ParamSpec("P")
 R = TypeVar("R")
@@ -23,9 +24,46 @@ if not stdout.is_terminal:
     stdout.width = 200  # a piped or captured table keeps one line per strategy
 stderr = Console(stderr=True, highlight=False)
 
+ConfigsOption = Annotated[
+    Path | None,
+    typer.Option(
+        "--configs", metavar="DIR", help="The configs/ folder fragments come from (default: $PIH_CONFIGS, else the "
+        "nearest configs/ above the campaign file, else the shipped one).",
+    ),
+]  # fmt: skip
+ModelsOption = Annotated[
+    Path | None,
+    typer.Option(
+        "--models", metavar="DIR", help="The folder model files are named in (default: $PIH_MODELS, else the "
+        "project's models/).",
+    ),
+]  # fmt: skip
+
+
+class ClickStyleCommand(TyperCommand):
+    """Help in Click's style: arguments named by their metavar (`pih run campaign [OPTIONS] CAMPAIGN`), not
+    Typer's `{CAMPAIGN}` and `CAMPAIGN <path>`."""
+
+    def collect_usage_pieces(self, ctx: typer.Context) -> list[str]:
+        pieces = [self.options_metavar] if self.options_metavar else []
+        for param in self.get_params(ctx):
+            if param.param_type_name == "argument":
+                name = (param.metavar or param.name or "").upper()
+                pieces.append(name if param.required else f"[{name}]")
+        return pieces
+
+    def format_options(self, ctx: typer.Context, formatter) -> None:
+        arguments = [((p.metavar or p.name or "").upper(), getattr(p, "help", None) or "")
+                     for p in self.get_params(ctx) if p.param_type_name == "argument"]  # fmt: skip
+        options = [r for p in self.get_params(ctx) if p.param_type_name == "option" and (r := p.get_help_record(ctx))]
+        for title, records in (("Arguments", arguments), ("Options", options)):
+            if records:
+                with formatter.section(title):
+                    formatter.write_dl(records)
+
 
 def exit_codes(fn: Callable[P, R]) -> Callable[P, R]:
-    """Map InputError to exit 2 and CheckFailed to exit 1, each with its message on stderr."""
+    """Map InputError to exit 2, CheckFailed to exit 1 (each with its message on stderr), Ctrl-C to 130."""
 
     @functools.wraps(fn)
     def wrapper(*args: P.args, **kwargs: P.kwargs) -> R:
@@ -37,13 +75,22 @@ def exit_codes(fn: Callable[P, R]) -> Callable[P, R]:
         except CheckFailed as exc:
             typer.echo(f"check failed: {exc}", err=True)
             raise typer.Exit(1) from None
+        except KeyboardInterrupt:
+            typer.echo("interrupted", err=True)
+            raise typer.Exit(130) from None
 
     return wrapper
 
 
 def print_summary(summary: pd.DataFrame, title: str) -> None:
-    """The report table on stdout, one line per strategy."""
-    table = Table(title=title, title_justify="left")
+    """The report table on stdout, one line per strategy, with what its times mean."""
+    from rich.table import Table
+    from rich.text import Text
+
+    from pih.report.markdown import TIMES_NOTE, summary_table
+
+    table = Table(title=title, title_justify="left", caption=f"{TIMES_NOTE[0].upper()}{TIMES_NOTE[1:]}.",
+                  caption_justify="left")  # fmt: skip
     header, rows = summary_table(summary)
     for column in header:
         table.add_column(column, justify="left" if column == "strategy" else "right")

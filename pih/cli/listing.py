@@ -7,11 +7,8 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
-import yaml
 
-from pih.cli.common import exit_codes
-from pih.spec import find_configs_dir, fragment_names
-from pih.strategies import STRATEGIES
+from pih.cli.common import ConfigsOption, exit_codes
 
 
 class Kind(StrEnum):
@@ -21,27 +18,64 @@ class Kind(StrEnum):
 
 
 @exit_codes
-def list_items(kind: Annotated[Kind, typer.Argument(help="strategies, scenarios or campaigns.")]) -> None:
+def list_items(
+    kind: Annotated[Kind, typer.Argument(metavar="KIND", help="strategies, scenarios or campaigns.")],
+    configs: ConfigsOption = None,
+) -> None:
     """List registered strategies (with their parameters), scenario fragments, or campaign files.
 
-    Example: pih list strategies
+    Scenarios and campaigns come from --configs (or $PIH_CONFIGS), else the project the current directory is
+    in, else the campaigns and configs pih ships; the first line says which. Exit 2 if there are none.
+
+    Example: pih list campaigns
     """
-    configs = find_configs_dir(Path.cwd())
     if kind is Kind.strategies:
-        for name in STRATEGIES.names():
-            cls = STRATEGIES.get(name)
-            typer.echo(f"{name}: {_first_line(cls.__doc__)}  [{cls.__module__}]")
-            for field, info in cls.Params.model_fields.items():
-                typer.echo(f"    {field} = {'(required)' if info.is_required() else repr(info.default)}")
-    elif kind is Kind.scenarios:
-        for name in fragment_names(configs, "scenario"):
-            data = yaml.safe_load((configs / "scenarios" / f"{name}.yaml").read_text()) or {}
-            typer.echo(f"{name}: {data.get('description', '')}  [scene {data.get('scene', '?')}]")
+        _list_strategies()
     else:
-        folder = configs.parent / "campaigns"
-        for file in sorted(folder.glob("*.yaml")):
+        _list_files(kind, configs)
+
+
+def _list_strategies() -> None:
+    from pih.errors import InputError
+    from pih.strategies import STRATEGIES
+
+    ambiguous = STRATEGIES.ambiguous()
+    for name in STRATEGIES.names():
+        if name in ambiguous:
+            typer.echo(f"{name}: AMBIGUOUS, offered by {ambiguous[name]}; campaigns using it are refused")
+            continue
+        try:
+            cls = STRATEGIES.get(name)
+        except InputError as exc:
+            typer.echo(f"{name}: UNUSABLE: {exc}")
+            continue
+        needs = f", needs {', '.join(sorted(cls.needs))}" if cls.needs else ""
+        typer.echo(f"{name}: {_first_line(cls.__doc__)}  [{cls.__module__}; drives a {cls.robot}{needs}]")
+        for field, info in cls.Params.model_fields.items():
+            typer.echo(f"    {field} = {'(required)' if info.is_required() else repr(info.default)}")
+
+
+def _list_files(kind: Kind, configs: Path | None) -> None:
+    import yaml
+
+    from pih.config.project import listed_project
+    from pih.errors import InputError
+
+    project, looked = listed_project(configs=configs)
+    folder = project.fragments("scenario") if kind is Kind.scenarios else project.campaigns
+    files = sorted(folder.glob("*.yaml"))
+    if not files:
+        raise InputError(f"no {kind.value} found in {folder} (looked in: {', '.join(map(str, looked))})")
+    typer.echo(f"{kind.value} in {folder}:")
+    for file in files:
+        try:
             data = yaml.safe_load(file.read_text()) or {}
-            description = " ".join(str(data.get("description", "")).split())
+        except yaml.YAMLError:
+            data = {}
+        description = " ".join(str(data.get("description", "")).split()) if isinstance(data, dict) else ""
+        if kind is Kind.scenarios:
+            typer.echo(f"{file.stem}: {description}  [scene {data.get('scene', '?')}]")
+        else:
             typer.echo(f"{file.stem}: {data.get('trials', '?')} trials. {description}")
 
 

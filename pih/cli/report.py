@@ -8,22 +8,25 @@ from typing import Annotated
 import typer
 
 from pih.cli.common import exit_codes, print_summary
-from pih.report.build import build_report
-from pih.store import RunDirectory
 
 
 @exit_codes
-def report(run_dir: Annotated[Path, typer.Argument(help="A run directory.")]) -> None:
-    """Write summary.csv and report.md from a run directory's trials.jsonl and print the table.
+def report(run_dir: Annotated[Path, typer.Argument(metavar="RUN_DIR", help="A run directory.")]) -> None:
+    """Write summary.csv, report.md and the figures from a run directory's trials.jsonl and manifest.
 
-    Example: pih report results/spiral_60mm/20261214-101500-1a2b3c4d
+    Reads only the run directory: no MuJoCo is loaded.
+
+    Example: pih report results/quickstart/20261214-101500-1a2b3c4d
     """
+    from pih.report.build import build_report
+    from pih.store import RunDirectory
+
     directory = RunDirectory(run_dir)
     built = build_report(directory)
-    if built.truncated:
+    if built.cut is not None:
         typer.echo(
-            f"warning: the last line of {directory.trials_path} is cut short (a killed run); "
-            "it is left out here and rerun by --resume",
+            f"warning: the last line of {directory.trials_path} is cut short ({built.cut.describe()}; a killed run): "
+            "it is left out here, and `pih run campaign ... --resume` reruns that trial",
             err=True,
         )
     print_summary(built.summary, str(directory.path))

@@ -5,53 +5,52 @@ from __future__ import annotations
 import datetime as dt
 import json
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-from pih.campaign import (
-    CampaignInterrupted,
-    default_jobs,
-    plan,
-    rows_equal_except_wall,
-    run_campaign,
-    select_strategies,
-)
-from pih.cli.common import exit_codes, print_summary, stderr
-from pih.errors import CheckFailed, InputError
-from pih.report.build import build_report
-from pih.spec import CampaignSpec, campaign_from_dict, load_campaign
-from pih.store import RunDirectory
-from pih.trial import run_trial, scene_for
+from pih.cli.common import ClickStyleCommand, ConfigsOption, ModelsOption, exit_codes, print_summary, stderr
+
+if TYPE_CHECKING:
+    from pih.config import CampaignSpec
 
 app = typer.Typer(
-    help="Run a campaign, or replay one trial of a run directory.\n\n"
-    "Example: pih run campaign campaigns/quickstart.yaml",
+    help="Run a campaign, or replay one trial of a run directory.\n\nExample: pih run campaign quickstart",
     no_args_is_help=True,
 )
 
 
 def default_run_dir(spec: CampaignSpec) -> Path:
+    """results/<campaign>/<time>-<hash>, under the current directory."""
     stamp = dt.datetime.now().strftime("%Y%m%d-%H%M%S")
     return Path("results") / spec.name / f"{stamp}-{spec.content_hash()[:8]}"
 
 
-@app.command("campaign")
+@app.command("campaign", short_help="Run every trial of a campaign and write its run directory.", cls=ClickStyleCommand)
 @exit_codes
 def campaign(
-    path: Annotated[Path, typer.Argument(help="Campaign YAML file.")],
-    trials: Annotated[int | None, typer.Option(min=1, help="Override the campaign's trial count.")] = None,
-    seed: Annotated[int | None, typer.Option(min=0, help="Override the campaign's seed.")] = None,
-    jobs: Annotated[int, typer.Option(min=0, help="Worker processes; 0 means all cores.")] = 0,
-    out: Annotated[Path | None, typer.Option(help="Run directory (default results/<campaign>/<time>-<hash>).")] = None,
+    path: Annotated[Path, typer.Argument(metavar="CAMPAIGN", help="Campaign YAML file, or a shipped campaign's name.")],
+    trials: Annotated[
+        int | None, typer.Option(min=1, metavar="INTEGER", help="Run this many trials instead of the campaign's.")
+    ] = None,
+    seed: Annotated[int | None, typer.Option(min=0, metavar="INTEGER", help="Override the campaign's seed.")] = None,
+    jobs: Annotated[int, typer.Option(min=0, metavar="INTEGER", help="Worker processes; 0 means all cores.")] = 0,
+    executor: Annotated[
+        str | None, typer.Option(metavar="NAME", help="Executor (serial, process); default: by --jobs.")
+    ] = None,
+    out: Annotated[
+        Path | None,
+        typer.Option(metavar="DIR", help="Run directory (default: results/<campaign>/<time>-<hash> here)."),
+    ] = None,
     resume: Annotated[
         bool, typer.Option("--resume", help="Finish the run in --out, skipping finished trials.")
     ] = False,
     strategy: Annotated[
         list[str] | None,
-        typer.Option("--strategy", help="Run only this strategy (label or name); repeatable."),
+        typer.Option("--strategy", metavar="NAME", help="Run only this strategy (label, name or variant); repeatable."),
     ] = None,
+    configs: ConfigsOption = None,
+    models: ModelsOption = None,
 ) -> None:
     """Run every trial of a campaign for every strategy, write the run directory, print the table.
 
@@ -59,12 +58,34 @@ def campaign(
 
     Example: pih run campaign campaigns/spiral_60mm.yaml --jobs 2
     """
-    spec = load_campaign(path, trials=trials, seed=seed)
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from pih.config.project import find_campaign
+    from pih.config.source import read_yaml
+    from pih.errors import InputError
+    from pih.load import arm_records, load_campaign, project_of
+    from pih.report.build import build_report
+    from pih.run.executors import default_jobs
+    from pih.run.plan import select_strategies
+    from pih.run.provenance import new_manifest
+    from pih.run.runner import CampaignInterrupted, run_campaign
+    from pih.store import RunDirectory
+    from pih.trial import scene_for
+
+    path = find_campaign(path, configs=configs)
     if resume and out is None:
         raise InputError("--resume needs --out RUN_DIR: the run directory to finish")
-    select_strategies(spec, strategy)
+    spec = load_campaign(path, trials=trials, seed=seed, configs=configs, models=models)
+    selected = select_strategies(spec, strategy)
     run_dir = RunDirectory(out or default_run_dir(spec))
-    scene_xml = scene_for(spec.scenario).spec.to_xml()
+    manifest = None
+    scene_xml = None
+    if not resume:
+        file_trials = (read_yaml(path)[0] or {}).get("trials", spec.trials)
+        manifest = new_manifest(spec, campaign_file=str(path), arms=arm_records(spec),
+                                project=project_of(path, configs=configs, models=models), file_trials=file_trials,
+                                selected=selected if strategy else None)  # fmt: skip
+        scene_xml = scene_for(spec.scenario).spec.to_xml()
     progress = Progress(
         TextColumn("{task.description}"),
         BarColumn(),
@@ -73,13 +94,14 @@ def campaign(
         TimeRemainingColumn(),
         console=stderr,
     )
-    task_id = progress.add_task(spec.name, total=None, successes=0)
     successes = 0
+    task_id = None
 
     def on_start(total: int, done: list[dict]) -> None:
-        nonlocal successes
+        nonlocal successes, task_id
         successes = sum(bool(r["success"]) for r in done)
-        progress.update(task_id, total=total, completed=len(done), successes=successes)
+        progress.start()  # only now: an early error leaves no empty bar behind
+        task_id = progress.add_task(spec.name, total=total, completed=len(done), successes=successes)
 
     def on_row(row: dict) -> None:
         nonlocal successes
@@ -87,19 +109,21 @@ def campaign(
         progress.update(task_id, advance=1, successes=successes)
 
     try:
-        with progress:
-            run_campaign(
-                spec,
-                run_dir,
-                jobs=jobs or default_jobs(),
-                strategies=strategy,
-                resume=resume,
-                campaign_file=str(path),
-                scene_xml=scene_xml,
-                on_start=on_start,
-                on_row=on_row,
-            )
+        run_campaign(
+            spec,
+            run_dir,
+            jobs=jobs or default_jobs(),
+            executor=executor,
+            strategies=strategy,
+            resume=resume,
+            manifest=manifest,
+            scene_xml=scene_xml,
+            on_start=on_start,
+            on_row=on_row,
+            on_notice=lambda message: stderr.print(f"warning: {message}"),
+        )
     except CampaignInterrupted as exc:
+        progress.stop()  # before the message: a live bar would overwrite it
         typer.echo(
             f"interrupted: {exc}. Resume with:\n  pih run campaign {path} --out {run_dir.path} --resume"
             + "".join(f" --strategy '{s}'" for s in strategy or [])
@@ -108,27 +132,40 @@ def campaign(
             err=True,
         )
         raise typer.Exit(130) from None
+    finally:
+        progress.stop()
     report = build_report(run_dir)
-    print_summary(report.summary, f"{spec.name}: {spec.trials} trials, seed {spec.seed}")
+    print_summary(report.summary, f"{spec.name}: {spec.trials} trials per strategy, seed {spec.seed}")
     typer.echo(str(run_dir.path))
 
 
-@app.command("trial")
+@app.command(
+    "trial", short_help="Replay one trial of a run directory and check it reproduces its row.", cls=ClickStyleCommand
+)
 @exit_codes
 def trial(
-    run_dir: Annotated[Path, typer.Argument(help="A run directory written by `pih run campaign`.")],
-    index: Annotated[int, typer.Option("--trial", min=0, help="Trial index inside the campaign.")],
-    strategy: Annotated[str, typer.Option(help="Strategy label (or name) of the row to replay.")],
+    run_dir: Annotated[Path, typer.Argument(metavar="RUN_DIR", help="A run directory written by `pih run campaign`.")],
+    index: Annotated[int, typer.Option("--trial", min=0, metavar="INTEGER", help="Trial index inside the campaign.")],
+    strategy: Annotated[str, typer.Option(metavar="LABEL", help="Strategy label (or name) of the row to replay.")],
     trace: Annotated[bool, typer.Option("--trace", help="Save the time series to RUN_DIR/traces/.")] = False,
 ) -> None:
     """Replay one trial of a run directory from its manifest and check it reproduces the recorded row.
 
     Exits 1 if the replayed row differs from the recorded one (wall time aside).
 
-    Example: pih run trial results/spiral_60mm/20261214-101500-1a2b3c4d --trial 3 --strategy spiral --trace
+    \b
+    Example (on the run directory `pih run campaign quickstart` printed):
+    pih run trial results/quickstart/20261214-101500-1a2b3c4d --trial 3 --strategy "Archimedes spiral" --trace
     """
+    from pih.errors import CheckFailed, InputError
+    from pih.load import campaign_from_manifest
+    from pih.rows import differing_fields
+    from pih.run.plan import plan
+    from pih.store import RunDirectory
+    from pih.trial import run_trial
+
     directory = RunDirectory(run_dir)
-    spec = campaign_from_dict(directory.read_manifest()["campaign"], source=str(directory.manifest_path))
+    spec = campaign_from_manifest(directory.read_manifest(), source=str(directory.manifest_path))
     if index >= spec.trials:
         raise InputError(f"--trial {index}: the campaign has trials 0..{spec.trials - 1}")
     tasks = [t for t in plan(spec, strategies=[strategy]) if t.trial == index]
@@ -136,18 +173,16 @@ def trial(
         labels = ", ".join(repr(t.strategy.label) for t in tasks)
         raise InputError(f"--strategy {strategy!r} names {len(tasks)} arms of this run; give one label: {labels}")
     task = tasks[0]
-    row = run_trial(task, trace=trace)
-    series = row.pop("_trace", None)
-    typer.echo(json.dumps(row, indent=2, sort_keys=True))
-    if series is not None:
-        target = directory.write_trace(index, task.strategy.label, series.columns, series.rows)
-        typer.echo(f"trace: {target}", err=True)
+    result = run_trial(task, trace=trace)
+    typer.echo(json.dumps(result.row, indent=2, sort_keys=True))
+    for artifact in result.artifacts:
+        typer.echo(f"{artifact.folder[:-1]}: {directory.write_artifact(artifact)}", err=True)
     recorded, _ = directory.read_rows()
     match = [r for r in recorded if r["trial"] == index and r["strategy"] == task.strategy.label]
     if not match:
         typer.echo("no recorded row for this trial to compare with", err=True)
         return
-    differences = rows_equal_except_wall(match[0], row)
+    differences = differing_fields(match[0], result.row)
     if differences:
         raise CheckFailed(f"replay differs from the recorded row in: {', '.join(differences)}")
     typer.echo("replay identical to the recorded row", err=True)

@@ -6,14 +6,10 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
-from rich.table import Table
-from rich.text import Text
 
-from pih.campaign import default_jobs
-from pih.cli.common import exit_codes, stdout
-from pih.learn.config import TrainingSpec
-from pih.learn.train import comparison, train_models
-from pih.spec import load_spec
+from pih.cli.common import ConfigsOption, ModelsOption, exit_codes, stderr, stdout
+
+STAGES = {"samples": "F/T samples", "ga": "GA generations", "pso": "PSO iterations", "grid": "grid points"}
 
 
 def _pct(value: float | None) -> str:
@@ -26,24 +22,56 @@ def _num(value: float | None) -> str:
 
 @exit_codes
 def train(
-    path: Annotated[Path, typer.Argument(help="Training YAML (configs/training/...).")],
-    out: Annotated[Path | None, typer.Option(help="Folder for dataset and models (default: the file's `out`).")] = None,
-    jobs: Annotated[int, typer.Option(min=0, help="Worker processes; 0 means all cores.")] = 0,
+    path: Annotated[Path, typer.Argument(metavar="CONFIG", help="Training YAML (configs/training/...).")],
+    out: Annotated[
+        Path | None,
+        typer.Option(
+            metavar="DIR", help="Folder for dataset and models (default: the file's `out`, in the models folder)."
+        ),
+    ] = None,
+    jobs: Annotated[int, typer.Option(min=0, metavar="INTEGER", help="Worker processes; 0 means all cores.")] = 0,
+    configs: ConfigsOption = None,
+    models: ModelsOption = None,
 ) -> None:
     """Collect the F/T dataset in simulation and train the GA-, PSO- and grid-tuned SVM classifiers.
 
-    Deterministic from the file's seed. Writes dataset.csv and <method>_svm.joblib with a .json card each.
+    Deterministic from the file's seed. Writes dataset.csv and <method>_svm.joblib with a .json card each,
+    into the file's `out` folder inside the models folder (--models, $PIH_MODELS, else the project's models/).
 
     Example: pih train configs/training/huang_circular.yaml
     """
-    spec = load_spec(path, TrainingSpec)
-    target = out or Path(spec.out)
-    _, models = train_models(spec, out=target, jobs=jobs or default_jobs(), source=str(path))
-    table = Table(title=f"{spec.name}: {len(models)} classifiers", title_justify="left")
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+    from rich.table import Table
+    from rich.text import Text
+
+    from pih.learn.config import TrainingSpec
+    from pih.learn.train import comparison, train_models
+    from pih.load import load_spec, project_of
+    from pih.run.executors import default_jobs
+
+    spec = load_spec(path, TrainingSpec, configs=configs, models=models)
+    target = out or project_of(path, configs=configs, models=models).model_path(spec.out)
+    progress = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                        console=stderr)  # fmt: skip
+    bars: dict[str, int] = {}
+
+    def on_progress(stage: str, done: int, total: int) -> None:
+        if stage not in bars:
+            for earlier in bars.values():  # a search that stopped early (flat fitness) is done
+                progress.update(earlier, completed=progress.tasks[earlier].total)
+            bars[stage] = progress.add_task(STAGES.get(stage, stage), total=total)
+        progress.update(bars[stage], completed=done, total=total)
+
+    with progress:
+        _, trained = train_models(spec, out=target, jobs=jobs or default_jobs(), source=str(path),
+                                  progress=on_progress)  # fmt: skip
+        for bar in bars.values():
+            progress.update(bar, completed=progress.tasks[bar].total)
+    table = Table(title=f"{spec.name}: {len(trained)} classifiers", title_justify="left")
     columns = ["method", "C", "g", "CV accuracy", "test accuracy", "paper C", "paper g", "paper CV", "paper test"]
     for column in columns:
         table.add_column(column, justify="left" if column == "method" else "right")
-    for row in comparison(spec, models):
+    for row in comparison(spec, trained):
         cells = [row["method"], _num(row["C"]), _num(row["gamma"]), _pct(row["cv_accuracy"]),
                  _pct(row["test_accuracy"]), _num(row["paper_C"]), _num(row["paper_gamma"]),
                  _pct(row["paper_cv_accuracy"]), _pct(row["paper_test_accuracy"])]  # fmt: skip

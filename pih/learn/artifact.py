@@ -1,7 +1,8 @@
 """Model artifacts: a joblib file and its JSON card (dataset, features, hyperparameters, accuracies, hash).
 
-Campaigns name the joblib file by path; loading checks the card is there and that the file is the one the
-card describes (SHA-256), so a stale or swapped model is refused with a message that says how to retrain.
+Campaigns name the joblib file relative to the models folder; loading checks the card is there and that the
+file is the one the card describes (SHA-256), so a stale or swapped model is refused with a message that says
+how to retrain.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from typing import Any
 import joblib
 from sklearn.pipeline import Pipeline
 
-from pih.errors import InputError
+from pih.errors import MissingModel, ModelFileError
 
 CARD_KIND = "pih.domain_classifier"
 
@@ -41,40 +42,26 @@ def save_model(path: Path, model: Pipeline, card: dict[str, Any]) -> None:
     os.replace(tmp_card, card_path(path))
 
 
-def read_card(path: Path, *, how_to_train: str) -> dict[str, Any]:
-    """The card of the model at `path`, after checking both exist and agree; InputError otherwise."""
+def read_card(path: Path) -> dict[str, Any]:
+    """The card of the model at `path`, after checking both exist and agree.
+
+    A missing file or card is `MissingModel` (train it); a card that does not describe the file is
+    `ModelFileError`. `pih.load` adds the `pih train` command that makes the file to either message.
+    """
     if not path.is_file():
-        raise InputError(f"classifier {path} not found; {how_to_train}")
+        raise MissingModel(path, f"classifier {path} not found")
     card_file = card_path(path)
     try:
         card = json.loads(card_file.read_text())
     except FileNotFoundError:
-        raise InputError(f"classifier {path} has no card {card_file.name}; {how_to_train}") from None
+        raise MissingModel(path, f"classifier {path} has no card {card_file.name}") from None
     except json.JSONDecodeError as exc:
-        raise InputError(f"{card_file}: corrupt model card ({exc.msg}); {how_to_train}") from None
+        raise ModelFileError(path, f"{card_file}: corrupt model card ({exc.msg})") from None
     if card.get("kind") != CARD_KIND:
-        raise InputError(f"{card_file}: not a pih classifier card (kind {card.get('kind')!r})")
+        raise ModelFileError(path, f"{card_file}: not a pih classifier card (kind {card.get('kind')!r})")
     if card.get("sha256") != file_hash(path):
-        raise InputError(f"classifier {path} does not match its card (file hash differs); {how_to_train}")
+        raise ModelFileError(path, f"classifier {path} does not match its card (file hash differs)")
     return card
-
-
-def how_to_train(model_path: Path) -> str:
-    """The command that writes `model_path`: the training config whose `out` is its folder, if there is one."""
-    import yaml
-
-    from pih.spec import find_configs_dir
-
-    folder = find_configs_dir(Path.cwd()) / "training"
-    for config in sorted(folder.glob("*.yaml")):
-        try:
-            out = (yaml.safe_load(config.read_text()) or {}).get("out")
-        except yaml.YAMLError:
-            continue
-        if out and Path(out).resolve() == model_path.parent.resolve():
-            shown = config.relative_to(Path.cwd()) if config.is_relative_to(Path.cwd()) else config
-            return f"train it with: pih train {shown}"
-    return "train it with `pih train <training config>` (see configs/training/)"
 
 
 @functools.lru_cache(maxsize=8)

@@ -6,8 +6,8 @@ from typing import Annotated, Literal
 
 from pydantic import Field, NonNegativeInt, PositiveFloat, PositiveInt, model_validator
 
+from pih.config import ScenarioSpec, Strict
 from pih.learn.domains import DomainSpec
-from pih.spec import ScenarioSpec, Strict
 
 Feature = Literal["fx", "fy", "fz", "mx", "my", "mz", "mx_tip", "my_tip"]
 WRENCH_COMPONENTS = ("fx", "fy", "fz", "mx", "my", "mz")

@@ -15,7 +15,7 @@ from typing import Annotated
 import numpy as np
 from pydantic import Field, PositiveFloat, model_validator
 
-from pih.spec import Strict
+from pih.config import Strict
 
 COINCIDENCE = "coincidence"
 SECTORS = 8

@@ -11,11 +11,13 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from pih.learn.config import WRENCH_COMPONENTS, DatasetSpec
-from pih.sim.rig import Rig
-from pih.sim.sensor import moments_at_tip
+from pih.sim.robots.carriage import Carriage
+from pih.sim.sensors.wrench import moments_at_tip
 
 
-def press_and_measure(rig: Rig, protocol: DatasetSpec, until: Callable[[], bool] | None = None) -> np.ndarray | None:
+def press_and_measure(
+    rig: Carriage, protocol: DatasetSpec, until: Callable[[], bool] | None = None
+) -> np.ndarray | None:
     """Mean wrench after complying in the plane and settling under the press; None if `until` fired.
 
     Complying first lets go of the lateral force a move leaves locked in by friction, so what is read is

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pymoo.algorithms.soo.nonconvex.ga import GA
 from pymoo.algorithms.soo.nonconvex.pso import PSO
+from pymoo.core.callback import Callback
 from pymoo.core.problem import Problem
 from pymoo.operators.crossover.pntx import TwoPointCrossover
 from pymoo.operators.mutation.bitflip import BitflipMutation
@@ -27,6 +28,7 @@ from sklearn.svm import SVC
 from pih.learn.config import GASearch, GridSearch, PSOSearch
 
 UPPER = 100.0
+Progress = Callable[[int, int], None]  # (done, total): generations, iterations or grid points
 
 
 def svm_pipeline(C: float, gamma: float) -> Pipeline:
@@ -76,6 +78,18 @@ def decode_bits(bits: np.ndarray) -> tuple[float, float]:
     return UPPER * (c + 1) / 2**half, UPPER * (g + 1) / 2**half
 
 
+class _Generations(Callback):
+    """Tells `on_step(generation, most)` after each generation of a pymoo search."""
+
+    def __init__(self, on_step: Progress | None, most: int) -> None:
+        super().__init__()
+        self.on_step, self.most = on_step, most
+
+    def notify(self, algorithm) -> None:
+        if self.on_step is not None:
+            self.on_step(int(algorithm.n_gen), self.most)
+
+
 def _termination(generations: int, patience: int) -> DefaultSingleObjectiveTermination:
     return DefaultSingleObjectiveTermination(ftol=1e-4, period=patience, n_max_gen=generations)
 
@@ -84,7 +98,7 @@ def _history(res) -> list[float]:
     return [float(-entry.opt.get("F").min()) for entry in res.history] if res.history else []
 
 
-def ga_search(fitness: Fitness, spec: GASearch, *, seed: int) -> SearchResult:
+def ga_search(fitness: Fitness, spec: GASearch, *, seed: int, on_step: Progress | None = None) -> SearchResult:
     """Binary coding, tournament selection, two-point crossover, bit-flip mutation (pymoo GA)."""
     before = len(fitness.cache)
     problem = _SVMProblem(fitness, decode_bits, n_var=2 * spec.bits, xl=0, xu=1, vtype=bool)
@@ -95,12 +109,13 @@ def ga_search(fitness: Fitness, spec: GASearch, *, seed: int) -> SearchResult:
         mutation=BitflipMutation(),
         eliminate_duplicates=True,
     )
-    res = minimize(problem, algorithm, _termination(spec.generations, spec.patience), seed=seed, save_history=True)
+    res = minimize(problem, algorithm, _termination(spec.generations, spec.patience), seed=seed, save_history=True,
+                   callback=_Generations(on_step, spec.generations))  # fmt: skip
     C, gamma = decode_bits(res.X)
     return SearchResult("ga", C, gamma, fitness(C, gamma), len(fitness.cache) - before, _history(res))
 
 
-def pso_search(fitness: Fitness, spec: PSOSearch, *, seed: int) -> SearchResult:
+def pso_search(fitness: Fitness, spec: PSOSearch, *, seed: int, on_step: Progress | None = None) -> SearchResult:
     """Particle swarm over the box [100/1024, 100]² (pymoo PSO with its adaptive inertia)."""
     low = UPPER / 1024
     before = len(fitness.cache)
@@ -111,13 +126,17 @@ def pso_search(fitness: Fitness, spec: PSOSearch, *, seed: int) -> SearchResult:
         _termination(spec.iterations, spec.patience),
         seed=seed,
         save_history=True,
+        callback=_Generations(on_step, spec.iterations),
     )
     C, gamma = float(res.X[0]), float(res.X[1])
     return SearchResult("pso", C, gamma, fitness(C, gamma), len(fitness.cache) - before, _history(res))
 
 
-def grid_search(fitness: Fitness, spec: GridSearch) -> SearchResult:
+def grid_search(fitness: Fitness, spec: GridSearch, *, on_step: Progress | None = None) -> SearchResult:
     """Exhaustive grid with scikit-learn's GridSearchCV on the same folds as the other searches."""
+    points = len(spec.C) * len(spec.gamma)
+    if on_step is not None:
+        on_step(0, points)
     search = GridSearchCV(
         svm_pipeline(1.0, 1.0),
         {"svc__C": spec.C, "svc__gamma": spec.gamma},
@@ -127,4 +146,6 @@ def grid_search(fitness: Fitness, spec: GridSearch) -> SearchResult:
     search.fit(fitness.X, fitness.y)
     C, gamma = float(search.best_params_["svc__C"]), float(search.best_params_["svc__gamma"])
     scores = search.cv_results_["mean_test_score"]
+    if on_step is not None:
+        on_step(points, points)
     return SearchResult("grid", C, gamma, float(search.best_score_), len(scores), list(np.maximum.accumulate(scores)))

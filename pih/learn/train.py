@@ -3,20 +3,22 @@
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 
-from pih.campaign import code_version
+from pih.config import spec_hash
 from pih.learn.artifact import save_model
 from pih.learn.config import TrainingSpec
 from pih.learn.dataset import collect_dataset, split
 from pih.learn.search import Fitness, SearchResult, ga_search, grid_search, pso_search, svm_pipeline
-from pih.spec import spec_hash
+from pih.run.provenance import code_version
 
 METHOD_NAMES = {"ga": "GA-SVM", "pso": "PSO-SVM", "grid": "GS-SVM"}
+TrainingProgress = Callable[[str, int, int], None]
 
 
 @dataclass
@@ -26,9 +28,19 @@ class TrainedModel:
     path: Path
 
 
-def train_models(spec: TrainingSpec, *, out: Path, jobs: int, source: str) -> tuple[pd.DataFrame, list[TrainedModel]]:
-    """Build the dataset and every configured search's model into `out`; return the dataset and models."""
-    dataset = collect_dataset(spec, jobs=jobs)
+def train_models(
+    spec: TrainingSpec, *, out: Path, jobs: int, source: str, progress: TrainingProgress | None = None
+) -> tuple[pd.DataFrame, list[TrainedModel]]:
+    """Build the dataset and every configured search's model into `out`; return the dataset and models.
+
+    `progress(stage, done, total)` hears each collected sample ("samples") and each generation, iteration or
+    grid point of the searches ("ga", "pso", "grid").
+    """
+
+    def reporter(stage: str) -> Callable[[int, int], None] | None:
+        return None if progress is None else lambda done, total: progress(stage, done, total)
+
+    dataset = collect_dataset(spec, jobs=jobs, on_sample=reporter("samples"))
     out.mkdir(parents=True, exist_ok=True)
     tmp = out / "dataset.csv.tmp"
     dataset.to_csv(tmp, index=False)
@@ -38,11 +50,11 @@ def train_models(spec: TrainingSpec, *, out: Path, jobs: int, source: str) -> tu
     fitness = Fitness(X, y, folds=spec.cv_folds, seed=spec.seed, jobs=jobs)
     results = []
     if spec.searches.ga:
-        results.append(ga_search(fitness, spec.searches.ga, seed=spec.seed))
+        results.append(ga_search(fitness, spec.searches.ga, seed=spec.seed, on_step=reporter("ga")))
     if spec.searches.pso:
-        results.append(pso_search(fitness, spec.searches.pso, seed=spec.seed))
+        results.append(pso_search(fitness, spec.searches.pso, seed=spec.seed, on_step=reporter("pso")))
     if spec.searches.grid:
-        results.append(grid_search(fitness, spec.searches.grid))
+        results.append(grid_search(fitness, spec.searches.grid, on_step=reporter("grid")))
     models = []
     for result in results:
         model = svm_pipeline(result.C, result.gamma).fit(X, y)

@@ -1,17 +1,18 @@
-"""report.md: the summary table in the paper's shape, simulated beside reported, and what failed."""
+"""report.md: what this run is, the summary table in the paper's shape (simulated beside reported), the paper
+sections of its strategies, its figures, and what failed."""
 
 from __future__ import annotations
 
 import math
 from collections import Counter
 from pathlib import Path
-from typing import Any
 
 import pandas as pd
 
-from pih.report.car_tables import car_sections
 from pih.report.cells import num, pct
-from pih.report.summary import arm_labels, rows_frame
+from pih.report.view import RunView
+
+TIMES_NOTE = "times are simulated seconds of the successful trials"
 
 
 def summary_table(summary: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
@@ -41,38 +42,47 @@ def summary_table(summary: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
     return header, rows
 
 
-def render_report(
-    summary: pd.DataFrame, rows: list[dict[str, Any]], manifest: dict[str, Any], figures: list[Path] = ()
-) -> str:
-    campaign = manifest["campaign"]
+def run_facts(view: RunView) -> list[str]:
+    """Bullet lines that say what this run is: its trials and arms, how far it got, seed, scenario, code."""
+    manifest, campaign = view.manifest, view.campaign
+    arms = view.arms if not manifest.get("selected") else [a for a in view.arms if a.label in manifest["selected"]]
+    planned = campaign["trials"] * len(arms)
+    done = len(view.frame)
+    file_trials = manifest.get("campaign_file_trials", campaign["trials"])
+    of_file = f" (the campaign file asks for {file_trials}; --trials {campaign['trials']})" if (
+        file_trials != campaign["trials"]) else ""  # fmt: skip
+    status = manifest.get("status", "?")
+    progress = f"{done} of {planned} trial rows recorded, run {status}" if done != planned else f"run {status}"
     code = manifest.get("code", {})
     commit = (code.get("commit") or "no git") + (", dirty" if code.get("dirty") else "")
-    mujoco_version = manifest.get("versions", {}).get("mujoco")
-    lines = [
-        f"# {campaign['name']}",
-        "",
-        campaign.get("description", "").strip(),
-        "",
-        f"- seed {campaign['seed']}, {campaign['trials']} trials per strategy, "
-        f"scenario `{campaign['scenario']['name']}`",
-        f"- code {code.get('version')} ({commit}), mujoco {mujoco_version}",
-        "- times are simulated seconds of successful trials; success is the peg at depth within the clearance",
-        "",
+    chosen = f" (chosen with --strategy, of {len(view.arms)})" if manifest.get("selected") else ""
+    return [
+        f"- this run: {campaign['trials']} trials{of_file} × {len(arms)} arms{chosen}; {progress}",
+        f"- seed {campaign['seed']}, scenario `{campaign['scenario']['name']}`",
+        f"- code {code.get('version')} ({commit}), mujoco {manifest.get('versions', {}).get('mujoco')}",
+        f"- {TIMES_NOTE}; success is the peg at depth within the clearance (ground truth)",
     ]
+
+
+def render_report(summary: pd.DataFrame, view: RunView, sections: list[str], figures: list[Path]) -> str:
+    campaign = view.campaign
+    lines = [f"# {campaign['name']}", "", *run_facts(view), ""]
+    description = " ".join(campaign.get("description", "").split())
+    if description:
+        lines += [f"The campaign, as its file describes it: {description}", ""]
     header, cells = summary_table(summary)
     lines += ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     lines += ["| " + " | ".join(row) + " |" for row in cells]
-    reference = campaign.get("reference")
+    reference = view.reference
     if reference:
         lines += ["", f"Paper figures: {reference['source']}."]
-        notes = [f"- {label}: {row['note']}" for label, row in reference["strategies"].items() if row.get("note")]
-        lines += notes
-    lines += car_sections(rows_frame(rows), campaign, arm_labels(campaign))
+        lines += [f"- {label}: {row['note']}" for label, row in reference["strategies"].items() if row.get("note")]
+    lines += sections
     if figures:
         lines += ["", "## Figures", ""] + [f"![{f.stem}]({f.name})" for f in figures]
     failures = Counter(
         (r["strategy"], r["status"], r["reason"].splitlines()[0] if r["reason"] else "")
-        for r in rows
+        for r in view.rows
         if not r["success"]
     )
     if failures:

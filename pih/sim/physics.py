@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import mujoco
 
-from pih.spec import PhysicsSpec
+from pih.config import PhysicsSpec
 
 _INTEGRATORS = {
     "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,

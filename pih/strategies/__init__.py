@@ -1,7 +1,10 @@
 """Search strategies: a small base class, the `pih.strategies` registry, and what a trial returns.
 
 A strategy is registered by name through the `pih.strategies` entry-point group (built-ins too), has a
-pydantic `Params` model that the campaign's `params:` are validated against, and one `run` method.
+pydantic `Params` model that the campaign's `params:` are validated against, and one `run` method that
+drives its robot's typed primitives (`rig`: for `robot = "carriage"`, a `pih.sim.robots.carriage.Carriage`).
+It names the robot kind it drives and the optional primitives it needs (`needs`, e.g. {"spin", "tilt"}):
+a scenario whose robot lacks them is refused by `pih validate` and `pih run` before anything runs.
 """
 
 from __future__ import annotations
@@ -12,9 +15,9 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from pih.config import CampaignSpec, Strict
 from pih.registry import Registry
-from pih.sim.rig import Rig
-from pih.spec import CampaignSpec, Strict
+from pih.sim.robots import Robot
 
 
 class StrategyParams(Strict):
@@ -23,7 +26,8 @@ class StrategyParams(Strict):
 
 @dataclass
 class Outcome:
-    """What a strategy reports. Success itself is judged by the rig's ground truth, not by this."""
+    """What a strategy reports. Success itself is judged by the rig's ground truth, not by this; `info` adds
+    the strategy's own row fields (a ground-truth or contract field there is refused)."""
 
     finished: bool
     reason: str = ""
@@ -34,6 +38,8 @@ class Strategy(ABC):
     name: ClassVar[str]
     Params: ClassVar[type[StrategyParams]] = StrategyParams
     inserts: ClassVar[bool] = True  # False for a measurement (no insertion): reports show no success rate
+    robot: ClassVar[str] = "carriage"  # the robot kind whose primitives `run` drives
+    needs: ClassVar[frozenset[str]] = frozenset()  # optional primitives beyond the robot's core
 
     def __init__(self, params: StrategyParams) -> None:
         self.params = params
@@ -47,7 +53,7 @@ class Strategy(ABC):
         """Raise InputError if the strategy cannot run in `campaign` (say, a model file it needs is missing)."""
 
     @abstractmethod
-    def run(self, rig: Rig, rng: np.random.Generator) -> Outcome:
+    def run(self, rig: Robot, rng: np.random.Generator) -> Outcome:
         """Search for the hole and insert; raise nothing for an ordinary failure, return an Outcome."""
 
 

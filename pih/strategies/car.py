@@ -8,7 +8,7 @@ from collections.abc import Callable
 import numpy as np
 from pydantic import Field, NonNegativeInt, PositiveFloat
 
-from pih.sim.rig import Rig
+from pih.sim.robots.carriage import Carriage
 from pih.strategies import Outcome, Strategy, StrategyParams
 
 MM = 1e-3
@@ -61,15 +61,16 @@ class CaR(Strategy):
 
     name = "car"
     Params = CaRParams
+    needs = frozenset({"spin", "tilt"})
     params: CaRParams
 
-    def run(self, rig: Rig, rng: np.random.Generator) -> Outcome:
+    def run(self, rig: Carriage, rng: np.random.Generator) -> Outcome:
         p = self.params
         f_free = float(rig.measure(0.05)[2])
         speed = math.radians(p.spin_speed_deg_s)
         turn_s = p.spin_turn_deg / p.spin_speed_deg_s
         estimates: list[float] = []
-        info = rig.record
+        info = rig.notes
         stalls: list[float] = []  # depth (mm) where a released peg stopped short of the insertion depth
         info.update(f_free_n=f_free, attempts=0, success_attempt=None, estimates_deg=estimates, stalled_mm=stalls)
 
@@ -94,7 +95,7 @@ class CaR(Strategy):
         stalled = f"; released but stalled short of the depth {len(stalls)}x" if stalls else "; never released"
         return Outcome(False, f"not inserted after {info['attempts']} CaR attempts{stalled}", info)
 
-    def _turn(self, rig: Rig, speed: float, turn_s: float, released, estimates: list[float]) -> bool:
+    def _turn(self, rig: Carriage, speed: float, turn_s: float, released, estimates: list[float]) -> bool:
         """Counterclockwise then clockwise; True when the press was released. Records the contact estimate."""
         p = self.params
         settle_and_hold(rig, p.press_n, p.free_band_n / 2, p.settle_timeout_s)
@@ -107,7 +108,7 @@ class CaR(Strategy):
         )
 
 
-def settle_and_hold(rig: Rig, force_n: float, tolerance_n: float, timeout_s: float) -> None:
+def settle_and_hold(rig: Carriage, force_n: float, tolerance_n: float, timeout_s: float) -> None:
     """Press until the axial reading is within `tolerance_n` of `force_n`, then hold the carriage's height.
 
     The flexible joint (7.15 N/mm axially) takes a few tenths of a second to load through the press axis'
@@ -118,7 +119,7 @@ def settle_and_hold(rig: Rig, force_n: float, tolerance_n: float, timeout_s: flo
 
 
 def estimate_contact(
-    rig: Rig, speed_rad_s: float, after_s: float, until: Callable[[], bool] | None = None
+    rig: Carriage, speed_rad_s: float, after_s: float, until: Callable[[], bool] | None = None
 ) -> tuple[float, bool]:
     """Turn counterclockwise for `after_s` and estimate the contact azimuth (degrees) from the wrist moments
     before and after (paper 001, III-C); the flag says `until` fired first (then there is no estimate)."""

@@ -12,7 +12,7 @@ from typing import ClassVar
 import numpy as np
 from pydantic import PositiveFloat
 
-from pih.sim.rig import Rig
+from pih.sim.robots.carriage import Carriage
 from pih.strategies import Outcome, Strategy, StrategyParams
 from pih.strategies.car import estimate_contact, settle_and_hold
 
@@ -36,8 +36,9 @@ class ContactEstimate(Strategy):
     Params = ContactEstimateParams
     params: ContactEstimateParams
     inserts: ClassVar[bool] = False
+    needs = frozenset({"spin"})
 
-    def run(self, rig: Rig, rng: np.random.Generator) -> Outcome:
+    def run(self, rig: Carriage, rng: np.random.Generator) -> Outcome:
         p = self.params
         if not rig.touch_down(p.press_n):
             return Outcome(False, "the peg fell past the surface: nothing to press on", {})

@@ -4,24 +4,25 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import Annotated
 
 import numpy as np
 from pydantic import PositiveFloat, PositiveInt
 
-from pih.errors import InputError
-from pih.learn.artifact import how_to_train, load_model, read_card
+from pih.config import CampaignSpec, ModelFile, spec_hash
+from pih.errors import ModelFileError
+from pih.learn.artifact import load_model, read_card
 from pih.learn.config import DatasetSpec
 from pih.learn.domains import DomainSpec, domain_of, feed
 from pih.learn.protocol import feature_vector, press_and_measure
-from pih.sim.rig import Rig
-from pih.spec import CampaignSpec, spec_hash
+from pih.sim.robots.carriage import Carriage
 from pih.strategies import Outcome, Strategy, StrategyParams
 
 MM = 1e-3
 
 
 class PositionVectorParams(StrategyParams):
-    classifier: str
+    classifier: Annotated[str, ModelFile()]  # relative to the models folder (--models, $PIH_MODELS, models/)
     move_speed_mm_s: PositiveFloat = 2.0
     drop_mm: PositiveFloat = 0.2
     max_classifications: PositiveInt = 40
@@ -50,18 +51,19 @@ class PositionVector(Strategy):
     @classmethod
     def check_campaign(cls, params: PositionVectorParams, campaign: CampaignSpec) -> None:
         path = Path(params.classifier)
-        card = read_card(path, how_to_train=how_to_train(path))
+        card = read_card(path)
         now = spec_hash(campaign.scenario)
         if card["scenario_hash"] != now:
-            raise InputError(
+            raise ModelFileError(
+                path,
                 f"classifier {path} was trained on another scenario: {card['training']['scenario']['name']!r} "
                 f"with hash {card['scenario_hash'][:12]}, while this campaign's {campaign.scenario.name!r} resolves "
-                f"to {now[:12]} (a geometry, physics, rig or sensor setting differs); {how_to_train(path)}"
+                f"to {now[:12]} (a geometry, physics, robot or sensor setting differs)",
             )
 
-    def run(self, rig: Rig, rng: np.random.Generator) -> Outcome:
+    def run(self, rig: Carriage, rng: np.random.Generator) -> Outcome:
         p = self.params
-        card = read_card(Path(p.classifier), how_to_train=how_to_train(Path(p.classifier)))
+        card = read_card(Path(p.classifier))
         model = load_model(p.classifier, card["sha256"])
         domains = DomainSpec.model_validate(card["domains"])
         protocol = DatasetSpec.model_validate(card["measurement"])
@@ -72,7 +74,7 @@ class PositionVector(Strategy):
         predicted: list[str] = []
         truth: list[str] = []
         distances: list[float] = []
-        info = rig.record
+        info = rig.notes
         info.update(classifications=0, correct=0, predicted=predicted, true=truth, rho_mm=distances)
         if rig.touch_down(protocol.press_n):
             while True:

@@ -7,7 +7,7 @@ import math
 import numpy as np
 from pydantic import PositiveFloat
 
-from pih.sim.rig import Rig
+from pih.sim.robots.carriage import Carriage
 from pih.strategies import Outcome, Strategy, StrategyParams
 
 MM = 1e-3
@@ -57,7 +57,7 @@ class Spiral(Strategy):
     Params = SpiralParams
     params: SpiralParams
 
-    def run(self, rig: Rig, rng: np.random.Generator) -> Outcome:
+    def run(self, rig: Carriage, rng: np.random.Generator) -> Outcome:
         p = self.params
         if rig.touch_down(p.press_n):
             path, velocity = archimedes_spiral(

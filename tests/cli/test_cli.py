@@ -1,27 +1,45 @@
-"""The CLI through CliRunner: help, list, validate, run, report, replay."""
+"""The CLI through CliRunner (and as real subprocesses): help, version, list, validate, run, report, replay."""
 
 from __future__ import annotations
 
 import json
+import re
+import shlex
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import pytest
 from typer.testing import CliRunner
 
 from pih.cli import app
-from tests.conftest import small_campaign
+from tests.conftest import REPO, small_campaign
 
 runner = CliRunner()
 
 
 @pytest.mark.parametrize(
     "command",
-    [[], ["run"], ["run", "campaign"], ["run", "trial"], ["report"], ["validate"], ["list"], ["bench"]],
+    [[], ["run"], ["run", "campaign"], ["run", "trial"], ["report"], ["validate"], ["list"], ["bench"], ["train"]],
 )
 def test_every_command_explains_itself_with_an_example(command: list[str]) -> None:
     result = runner.invoke(app, [*command, "--help"])
     assert result.exit_code == 0
     assert "Example" in result.stdout
+    if "Commands:" in result.stdout:
+        assert "..." not in result.stdout.split("Commands:")[-1], "a command's description cut short"
+    assert not re.search(r"\{\w+\}|<(int|int range|float|text|path|list\[str\])>", result.stdout), (
+        "metavars: PATH, INTEGER"
+    )
+
+
+def test_version() -> None:
+    import pih
+
+    result = runner.invoke(app, ["--version"])
+    assert result.exit_code == 0 and result.stdout.strip() == f"pih {pih.__version__}"
 
 
 def test_list_everything(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -31,6 +49,17 @@ def test_list_everything(monkeypatch: pytest.MonkeyPatch) -> None:
     campaigns = runner.invoke(app, ["list", "campaigns"]).stdout
     assert "spiral_60mm: 30 trials" in campaigns and "quickstart" in campaigns
     assert runner.invoke(app, ["list", "widgets"]).exit_code == 2
+
+
+def test_list_works_from_any_directory_and_says_where_it_found_nothing(monkeypatch, tmp_path: Path) -> None:
+    monkeypatch.delenv("PIH_CONFIGS")
+    monkeypatch.chdir("/")
+    result = runner.invoke(app, ["list", "campaigns"])
+    assert result.exit_code == 0 and "quickstart: 12 trials" in result.stdout
+    assert result.stdout.startswith(f"campaigns in {REPO / 'campaigns'}")
+    (tmp_path / "configs" / "scenarios").mkdir(parents=True)
+    empty = runner.invoke(app, ["list", "scenarios", "--configs", str(tmp_path / "configs")])
+    assert empty.exit_code == 2 and f"no scenarios found in {tmp_path / 'configs' / 'scenarios'}" in empty.stderr
 
 
 def test_validate_reports_ok_and_bad(write_campaign, tmp_path: Path) -> None:
@@ -99,7 +128,8 @@ def test_resume_needs_out_and_unknown_strategy_filter(write_campaign) -> None:
     result = runner.invoke(app, ["run", "campaign", campaign, "--resume"])
     assert result.exit_code == 2 and "--resume needs --out" in result.stderr
     result = runner.invoke(app, ["run", "campaign", campaign, "--strategy", "spirl", "--out", "/nonexistent/x"])
-    assert result.exit_code == 2 and "did you mean" in result.stderr
+    assert result.exit_code == 2 and "did you mean 'spiral'?" in result.stderr  # once, though two arms are spirals
+    assert result.stderr.startswith("error:"), "no empty progress bar before an early error"
 
 
 def test_variant_run_replays_by_label_and_refuses_an_ambiguous_name(write_campaign, tmp_path: Path) -> None:
@@ -116,3 +146,51 @@ def test_variant_run_replays_by_label_and_refuses_an_ambiguous_name(write_campai
     assert replay.exit_code == 0 and "replay identical" in replay.stderr, replay.output
     ambiguous = runner.invoke(app, ["run", "trial", str(out), "--trial", "0", "--strategy", "spiral"])
     assert ambiguous.exit_code == 2 and "give one label" in ambiguous.output
+
+
+def test_the_run_trial_help_example_works_on_the_quickstart_run(tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    assert runner.invoke(app, ["run", "campaign", "quickstart", "--trials", "4", "--out", str(out)]).exit_code == 0
+    help_text = runner.invoke(app, ["run", "trial", "--help"]).stdout
+    example = shlex.split(re.search(r"^\s*pih (run trial .*)$", help_text, re.M).group(1))
+    example[2] = str(out)  # the example's run directory is the quickstart's, with its time and hash
+    result = runner.invoke(app, example)
+    assert result.exit_code == 0, result.output
+    assert "replay identical" in result.stderr and (out / "traces" / "trial-3-Archimedes_spiral.csv").is_file()
+
+
+def test_pih_report_loads_no_mujoco_and_no_scikit_learn(write_campaign, tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    runner.invoke(app, ["run", "campaign", str(write_campaign(small_campaign(trials=1))), "--out", str(out)])
+    code = (
+        "import sys, runpy; sys.argv = ['pih', 'report', sys.argv[1]]\n"
+        "try:\n    runpy.run_module('pih', run_name='__main__')\nexcept SystemExit as e:\n    assert not e.code\n"
+        "heavy = sorted(m for m in ('mujoco', 'sklearn', 'pymoo') if m in sys.modules)\n"
+        "print('heavy:', heavy)"
+    )
+    result = subprocess.run([sys.executable, "-c", code, str(out)], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert "heavy: []" in result.stdout
+
+
+def test_help_is_quick_and_imports_no_physics() -> None:
+    code = (
+        "import sys; from pih.cli import main; sys.argv = ['pih', '--help']\ntry:\n    main()\nexcept SystemExit:\n"
+        "    pass\nprint('loaded:', sorted(m for m in ('mujoco', 'scipy', 'matplotlib', 'pandas') if m in sys.modules))"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert "loaded: []" in result.stdout, result.stdout + result.stderr
+
+
+def test_ctrl_c_during_start_up_is_a_clean_exit(write_campaign, tmp_path: Path) -> None:
+    """SIGINT while a real `pih run campaign` is still importing and loading: exit 130, no traceback."""
+    campaign = str(write_campaign(small_campaign()))
+    for delay in (0.05, 0.6):
+        out = str(tmp_path / f"run-{delay}")
+        process = subprocess.Popen([sys.executable, "-m", "pih", "run", "campaign", campaign, "--out", out],
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+        time.sleep(delay)
+        process.send_signal(signal.SIGINT)
+        _, stderr = process.communicate(timeout=60)
+        assert "Traceback" not in stderr, stderr
+        assert process.returncode == 130, (process.returncode, stderr)

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pih.errors import InputError
+from pih.errors import MissingModel, ModelFileError
 from pih.learn.artifact import read_card
 from pih.learn.dataset import SampleTask, collect_sample
 from pih.learn.domains import classes, domain_of
@@ -56,16 +56,16 @@ def test_model_card_checks(tiny_models, tmp_path: Path) -> None:
     _, _, models = tiny_models
     model = tmp_path / "m.joblib"
     shutil.copy(models["ga"].path, model)
-    how = "train it with: pih train x.yaml"
-    with pytest.raises(InputError, match="has no card"):
-        read_card(model, how_to_train=how)
+    with pytest.raises(MissingModel, match="has no card"):
+        read_card(model)
     shutil.copy(models["ga"].path.with_suffix(".json"), model.with_suffix(".json"))
-    assert read_card(model, how_to_train=how)["method"] == "ga"
+    assert read_card(model)["method"] == "ga"
     model.write_bytes(model.read_bytes() + b"\0")
-    with pytest.raises(InputError, match=r"does not match its card.*train it with"):
-        read_card(model, how_to_train=how)
-    with pytest.raises(InputError, match="not found; train it with"):
-        read_card(tmp_path / "missing.joblib", how_to_train=how)
+    with pytest.raises(ModelFileError, match=r"does not match its card") as altered:
+        read_card(model)
+    assert not isinstance(altered.value, MissingModel) and altered.value.path == model
+    with pytest.raises(MissingModel, match=r"missing\.joblib not found"):
+        read_card(tmp_path / "missing.joblib")
 
 
 def test_searches_are_deterministic(tiny_models) -> None:

@@ -4,14 +4,12 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 import pytest
 
-from pih.sim.rig import Rig
+from pih.load import load_campaign
 from pih.sim.scenes.round_peg import boxes_for_polygon_error, polygon_error
-from pih.spec import LimitsSpec, SensorSpec, load_campaign
 from pih.trial import scene_for
-from tests.conftest import REPO
+from tests.conftest import REPO, open_carriage, without_noise
 
 MM = 1e-3
 
@@ -21,10 +19,9 @@ def scenario():
     return load_campaign(REPO / "campaigns" / "spiral_60mm.yaml").scenario
 
 
-def make_rig(scenario, *, noise: bool = False) -> Rig:
-    sensor = scenario.sensor if noise else SensorSpec(lowpass_hz=scenario.sensor.lowpass_hz)
-    return Rig(scene_for(scenario), rig=scenario.rig, sensor=sensor, limits=LimitsSpec(time_budget_s=10),
-               rng=np.random.default_rng(0))  # fmt: skip
+def make_rig(scenario, *, noise: bool = False):
+    """The rig (ground truth, checks) and the carriage (primitives) of a fresh trial on the scene."""
+    return open_carriage(scenario if noise else without_noise(scenario))
 
 
 @pytest.mark.parametrize("radius_mm, error_um", [(30.055, 10.0), (8.05, 5.0), (30.055, 2.0)])
@@ -45,34 +42,34 @@ def test_scene_has_the_bounded_ring(scenario) -> None:
 
 
 def test_aligned_peg_drops_in(scenario) -> None:
-    rig = make_rig(scenario)
-    rig.start(x_m=0.0, y_m=0.0)
-    assert rig.touch_down(10.0) is False  # never touches the plate: falls past the surface
-    assert rig.insert(10.0, timeout_s=1.0)
+    rig, carriage = make_rig(scenario)
+    carriage.start(x_m=0.0, y_m=0.0)
+    assert carriage.touch_down(10.0) is False  # never touches the plate: falls past the surface
+    assert carriage.insert(10.0, timeout_s=1.0)
     assert rig.is_inserted()
     assert rig.max_penetration_m < 1e-6
 
 
 @pytest.mark.parametrize("offset_mm", [0.1, 0.3])
 def test_peg_beyond_clearance_rests_on_plate(scenario, offset_mm: float) -> None:
-    rig = make_rig(scenario)
-    rig.start(x_m=offset_mm * MM, y_m=0.0)
-    assert rig.touch_down(10.0) is True
-    rig.press(10.0, 0.5)
+    rig, carriage = make_rig(scenario)
+    carriage.start(x_m=offset_mm * MM, y_m=0.0)
+    assert carriage.touch_down(10.0) is True
+    carriage.press(10.0, 0.5)
     assert abs(rig.tip_z()) < 10e-6, "the tip stays on the plate top (z = 0) within the 5 µm margin"
     assert rig.max_penetration_m < 0.1 * rig.facts.radial_clearance_m
-    assert rig.wrench()[2] == pytest.approx(10.0, abs=0.2)  # the plate carries the whole press
+    assert carriage.wrench()[2] == pytest.approx(10.0, abs=0.2)  # the plate carries the whole press
     assert not rig.is_inserted()
 
 
 @pytest.mark.parametrize("azimuth_deg", [0.0, 57.3, 135.0, 200.0, 290.0])
 def test_wrist_moments_place_contact_on_the_offset_side(scenario, azimuth_deg: float) -> None:
-    rig = make_rig(scenario, noise=True)
+    _, carriage = make_rig(scenario, noise=True)
     a = math.radians(azimuth_deg)
-    rig.start(x_m=0.4 * MM * math.cos(a), y_m=0.4 * MM * math.sin(a))
-    rig.touch_down(10.0)
-    rig.press(10.0, 0.3)
-    cx, cy = rig.contact_point()
+    carriage.start(x_m=0.4 * MM * math.cos(a), y_m=0.4 * MM * math.sin(a))
+    carriage.touch_down(10.0)
+    carriage.press(10.0, 0.3)
+    cx, cy = carriage.contact_point()
     error = math.degrees(math.atan2(cy, cx)) - azimuth_deg
     assert abs((error + 180) % 360 - 180) < 5.0
     # the crescent of overlap is near the rim, on the offset side

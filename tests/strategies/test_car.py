@@ -8,11 +8,10 @@ import numpy as np
 import pytest
 import yaml
 
-from pih.sim.rig import Rig
-from pih.spec import LimitsSpec, load_campaign
+from pih.load import load_campaign
 from pih.strategies.car import contact_direction
-from pih.trial import TrialTask, run_trial, scene_for
-from tests.conftest import small_campaign
+from pih.trial import TrialTask, run_trial
+from tests.conftest import open_carriage, small_campaign
 
 
 @pytest.fixture(scope="module")
@@ -32,14 +31,13 @@ def test_contact_direction_is_left_of_the_movement() -> None:
 @pytest.mark.parametrize("azimuth_deg", [0.0, 45.0, 90.0, 180.0, 250.0])
 def test_estimate_within_30_degrees_on_a_single_point_contact(floor_scenario, azimuth_deg: float) -> None:
     """Tilted 5° toward an azimuth, the lowest rim point (the contact) lies in that azimuth (paper 001, III-B)."""
-    rig = Rig(scene_for(floor_scenario), rig=floor_scenario.rig, sensor=floor_scenario.sensor,
-              limits=LimitsSpec(time_budget_s=5), rng=np.random.default_rng(1))  # fmt: skip
-    rig.start(x_m=0.0, y_m=0.0, tilt_azimuth_deg=azimuth_deg, tilt_deg=5.0)
-    rig.touch_down(20.0)
-    rig.press(20.0, 0.2)
-    before = rig.wrench()[3:5].copy()
-    rig.spin(math.pi, 0.1)
-    c = contact_direction(before, rig.wrench()[3:5])
+    _, carriage = open_carriage(floor_scenario, budget_s=5, seed=1)
+    carriage.start(x_m=0.0, y_m=0.0, tilt_azimuth_deg=azimuth_deg, tilt_deg=5.0)
+    carriage.touch_down(20.0)
+    carriage.press(20.0, 0.2)
+    before = carriage.wrench()[3:5].copy()
+    carriage.spin(math.pi, 0.1)
+    c = contact_direction(before, carriage.wrench()[3:5])
     error = (math.degrees(math.atan2(c[1], c[0])) - azimuth_deg + 180) % 360 - 180
     assert abs(error) < 30.0
 
@@ -50,7 +48,7 @@ def car_row(x_mm: float, y_mm: float, tilt_azimuth_deg: float, tilt_deg: float, 
                                                        reference=None, limits={"time_budget_s": 30.0})))  # fmt: skip
     error = {"x_mm": x_mm, "y_mm": y_mm, "distance_mm": math.hypot(x_mm, y_mm), "azimuth_deg": 0.0,
              "tilt_azimuth_deg": tilt_azimuth_deg, "tilt_deg": tilt_deg}  # fmt: skip
-    return run_trial(TrialTask(0, 3, spec.strategies[0], error, spec.scenario, spec.limits))
+    return run_trial(TrialTask(0, 3, spec.strategies[0], error, spec.scenario, spec.limits)).row
 
 
 def test_with_no_error_the_peg_goes_straight_in(write_campaign) -> None:

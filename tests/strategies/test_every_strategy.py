@@ -1,11 +1,12 @@
-"""Every registered strategy, one fixed-seed trial: finite physics and bit-identical reruns."""
+"""Every registered strategy, one fixed-seed trial: status ok, finite physics and bit-identical reruns."""
 
 from __future__ import annotations
 
 import pytest
 
-from pih.campaign import plan, rows_equal_except_wall
-from pih.spec import load_campaign
+from pih.load import load_campaign
+from pih.rows import differing_fields
+from pih.run.plan import plan
 from pih.strategies import STRATEGIES
 from pih.trial import run_trial
 from tests.conftest import small_campaign
@@ -23,10 +24,11 @@ def strategy_setup(name: str, tiny_models) -> dict:
 
 
 @pytest.mark.parametrize("name", STRATEGIES.names())
-def test_strategy_runs_finite_and_reruns_identically(name: str, write_campaign, tiny_models) -> None:
-    data = small_campaign(trials=1, reference=None, **strategy_setup(name, tiny_models))
+def test_strategy_runs_valid_and_reruns_identically(name: str, write_campaign, tiny_models) -> None:
+    # a 3 s budget bounds the slow ones (CaR at 0.1 ms steps); a budget stop is an ordinary `ok` row
+    data = small_campaign(trials=1, reference=None, limits={"time_budget_s": 3.0}, **strategy_setup(name, tiny_models))
     task = plan(load_campaign(write_campaign(data)))[0]
-    first, second = run_trial(task), run_trial(task)
-    assert first["status"] in ("ok", "invalid"), first["reason"]
-    assert first["finite"]
-    assert rows_equal_except_wall(first, second) == []
+    first, second = run_trial(task).row, run_trial(task).row
+    assert first["status"] == "ok", first["reason"]  # an invalid or error row fails the strategy
+    assert first["finite"] and first["max_penetration_mm"] < 0.2 * 0.05
+    assert differing_fields(first, second) == []

@@ -8,9 +8,9 @@ import math
 import pytest
 from typer.testing import CliRunner
 
-from pih.campaign import plan
 from pih.cli import app
-from pih.spec import load_campaign
+from pih.load import load_campaign
+from pih.run.plan import plan
 from pih.trial import run_trial
 from tests.conftest import small_campaign
 
@@ -27,7 +27,7 @@ def test_steps_toward_the_hole_and_finds_it(tiny_models, write_campaign) -> None
     task = plan(load_campaign(write_campaign(pv_campaign(str(models["ga"].path)))))[0]
     # a start in the middle of sector 0 of the large domain: hole at θ = 22.5°, 0.45 mm away
     x, y = -0.45 * math.cos(math.radians(22.5)), -0.45 * math.sin(math.radians(22.5))
-    row = run_trial(dataclasses.replace(task, initial_error={"x_mm": x, "y_mm": y}))
+    row = run_trial(dataclasses.replace(task, initial_error={"x_mm": x, "y_mm": y})).row
     assert row["status"] == "ok" and row["success"], row["reason"]
     assert row["true"][0] == "large-S0" and row["rho_mm"][0] == pytest.approx(0.45, abs=0.02)
     assert row["classifications"] >= 1 and 0 <= row["correct"] <= row["classifications"]
@@ -44,12 +44,18 @@ def test_model_trained_on_another_scenario_is_refused(tiny_models, write_campaig
     assert not (tmp_path / "r").exists()
 
 
-def test_missing_model_says_how_to_train(write_campaign, tmp_path, monkeypatch) -> None:
+def test_missing_model_is_a_warning_that_names_the_campaign_and_the_training(
+    write_campaign, tmp_path, monkeypatch
+) -> None:
     from tests.conftest import REPO
 
     monkeypatch.chdir(REPO)
-    data = pv_campaign("models/huang_circular/no_such_svm.joblib")
-    result = CliRunner().invoke(app, ["validate", str(write_campaign(data))])
-    assert result.exit_code == 2
+    path = write_campaign(pv_campaign("huang_circular/no_such_svm.joblib"))
     expected = "no_such_svm.joblib not found; train it with: pih train configs/training/huang_circular.yaml"
-    assert expected in result.stderr
+    result = CliRunner().invoke(app, ["validate", str(path)])
+    assert result.exit_code == 0, result.output
+    assert f"warning: {path}:" in result.stderr and "strategies[0]" in result.stderr and expected in result.stderr
+    strict = CliRunner().invoke(app, ["validate", "--strict", str(path)])
+    assert strict.exit_code == 2 and expected in strict.stderr
+    run = CliRunner().invoke(app, ["run", "campaign", str(path), "--out", str(tmp_path / "r")])
+    assert run.exit_code == 2 and expected in run.stderr and not (tmp_path / "r").exists()

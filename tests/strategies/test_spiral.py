@@ -7,12 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from pih.sim.rig import Rig
-from pih.spec import LimitsSpec, load_campaign
+from pih.load import load_campaign
 from pih.strategies import STRATEGIES
 from pih.strategies.spiral import archimedes_spiral
-from pih.trial import scene_for
-from tests.conftest import REPO
+from tests.conftest import REPO, open_carriage
 
 MM = 1e-3
 
@@ -38,11 +36,10 @@ def test_time_to_find_the_hole_matches_pi_d2_over_pv(distance_mm: float, azimuth
     spec = load_campaign(REPO / "campaigns" / "spiral_60mm.yaml")
     params = spec.strategies[0].params
     strategy = STRATEGIES.get("spiral").from_dict(params)
-    rig = Rig(scene_for(spec.scenario), rig=spec.scenario.rig, sensor=spec.scenario.sensor,
-              limits=LimitsSpec(time_budget_s=20), rng=np.random.default_rng(1))  # fmt: skip
+    rig, carriage = open_carriage(spec.scenario, budget_s=20, seed=1)
     a = math.radians(azimuth_deg)
-    rig.start(x_m=distance_mm * MM * math.cos(a), y_m=distance_mm * MM * math.sin(a))
-    outcome = strategy.run(rig, np.random.default_rng(2))
+    carriage.start(x_m=distance_mm * MM * math.cos(a), y_m=distance_mm * MM * math.sin(a))
+    outcome = strategy.run(carriage, np.random.default_rng(2))
     assert outcome.finished and rig.is_inserted()
     pitch, speed = params["pitch_mm"], params["speed_mm_s"]
     expected = math.pi * distance_mm**2 / (pitch * speed)

@@ -1,6 +1,9 @@
-"""Scene builders: each turns a scenario's geometry into an MjSpec plus the facts the rig needs.
+"""Scene builders: each turns a scenario into an MjSpec with its robot and sensors, plus the facts of the scene.
 
-A builder is registered under a name through the `pih.scenes` entry-point group, like strategies.
+A builder is registered under a name through the `pih.scenes` entry-point group, like strategies. It names
+the robot kinds it can mount its peg on (`robots`), the optional primitives its robot has there (`features`,
+e.g. a tilting wrist), and the mounts it offers sensors (`mounts`). `facts` needs no compiled model, so a run
+can record every arm's facts in its manifest, where the report reads them.
 """
 
 from __future__ import annotations
@@ -12,21 +15,21 @@ from typing import ClassVar
 import mujoco
 from pydantic import BaseModel
 
-from pih.errors import InputError
+from pih.config import ScenarioSpec
 from pih.registry import Registry
-from pih.sim.carriage import DriveGains
-from pih.spec import InitialErrorSpec, ScenarioSpec
 
 
 @dataclass(frozen=True)
 class SceneFacts:
-    """Geometry the rig and the success test read, in metres, hole axis at x = y = 0."""
+    """Geometry the rig, the success test and the report read, in metres, hole axis at x = y = 0."""
 
     radial_clearance_m: float
     polygon_error_m: float
     insertion_depth_m: float
     surface_z_m: float
     sensor_height_m: float  # wrist sensor origin above the peg tip, along the peg axis
+    peg_length_m: float
+    hole_radius_m: float  # nominal (the circle the polygon approximates)
 
     @property
     def success_radius_m(self) -> float:
@@ -39,7 +42,6 @@ class BuiltScene:
     spec: mujoco.MjSpec
     model: mujoco.MjModel
     facts: SceneFacts
-    gains: DriveGains
 
 
 class Scene(ABC):
@@ -47,16 +49,14 @@ class Scene(ABC):
 
     name: ClassVar[str]
     Params: ClassVar[type[BaseModel]]
-    supports_orientation_error: ClassVar[bool] = False
+    robots: ClassVar[tuple[str, ...]] = ("carriage",)
+    features: ClassVar[frozenset[str]] = frozenset()
+    mounts: ClassVar[tuple[str, ...]] = ("wrist",)
 
     @classmethod
-    def check_supports(cls, initial_error: InitialErrorSpec, *, where: str) -> None:
-        """Reject starting errors this scene cannot apply, before anything runs."""
-        if initial_error.orientation is not None and not cls.supports_orientation_error:
-            raise InputError(
-                f"{where}: initial_error.orientation: scene {cls.name!r} has no rotational freedom "
-                f"to apply a tilt (got {initial_error.orientation.model_dump()})"
-            )
+    @abstractmethod
+    def facts(cls, scenario: ScenarioSpec) -> SceneFacts:
+        """The scene's facts from the scenario alone (no model is built)."""
 
     @abstractmethod
     def build(self, scenario: ScenarioSpec) -> BuiltScene: ...

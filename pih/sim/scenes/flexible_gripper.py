@@ -10,17 +10,18 @@ there); the robot side is gravity-compensated.
 from __future__ import annotations
 
 import math
-from typing import Literal
+from typing import Annotated, Literal
 
 import mujoco
 import numpy as np
 from pydantic import Field, PositiveFloat
 
-from pih.sim import carriage
+from pih.config import AsTuple, ScenarioSpec
 from pih.sim.physics import apply_options, set_contact
-from pih.sim.scenes import BuiltScene, Scene
-from pih.sim.scenes.round_peg import RoundPegParams, add_plate, boxes_for_polygon_error, compile_scene
-from pih.spec import ScenarioSpec
+from pih.sim.robots import carriage
+from pih.sim.scenes import BuiltScene, Scene, SceneFacts
+from pih.sim.scenes.round_peg import RoundPegParams, add_plate, compile_scene, hole_polygon, polygon_facts
+from pih.sim.sensors import mount_sensors
 
 MM = 1e-3
 FLEX_JOINTS = ("flex_x", "flex_y", "flex_z", "flex_rx", "flex_ry", "flex_rz")
@@ -40,8 +41,8 @@ class FlexibleGripperParams(RoundPegParams):
     orientation: Literal["vertical", "horizontal"] = "vertical"
     condim: Literal[3, 4, 6] = 3
     torsional_friction_m: float = Field(default=0.0, ge=0)
-    stiffness_n_per_mm: tuple[PositiveFloat, PositiveFloat, PositiveFloat] = (3.62, 0.828, 7.15)
-    stiffness_nm_per_rad: tuple[PositiveFloat, PositiveFloat, PositiveFloat] = (1.84, 6.00, 3.41)
+    stiffness_n_per_mm: Annotated[tuple[PositiveFloat, PositiveFloat, PositiveFloat], AsTuple] = (3.62, 0.828, 7.15)
+    stiffness_nm_per_rad: Annotated[tuple[PositiveFloat, PositiveFloat, PositiveFloat], AsTuple] = (1.84, 6.00, 3.41)
     joint_damping_ratio: PositiveFloat = 0.2
     sensor_to_joint_mm: PositiveFloat = 95.7
     joint_to_palm_mm: PositiveFloat = 55.7
@@ -56,7 +57,12 @@ class FlexibleGripper(Scene):
 
     name = "flexible_gripper"
     Params = FlexibleGripperParams
-    supports_orientation_error = True
+    features = frozenset({"tilt", "spin"})
+
+    @classmethod
+    def facts(cls, scenario: ScenarioSpec) -> SceneFacts:
+        g = FlexibleGripperParams.model_validate(scenario.geometry)
+        return polygon_facts(scenario, g, sensor_height_m=_heights(g)[2])
 
     def build(self, scenario: ScenarioSpec) -> BuiltScene:
         g = FlexibleGripperParams.model_validate(scenario.geometry)
@@ -72,8 +78,7 @@ class FlexibleGripper(Scene):
             geom.condim = g.condim
             geom.friction = [g.friction, g.torsional_friction_m, 0.0001]
 
-        hole_r = g.hole_diameter_mm * MM / 2 + margin
-        boxes = max(g.min_boxes, boxes_for_polygon_error(hole_r, g.polygon_error_um * 1e-6))
+        hole_r, boxes = hole_polygon(scenario, g)
         if g.hole:
             add_plate(spec, g, physics, hole_r=hole_r, boxes=boxes, margin=margin, slot=None, contact=contact)
         else:
@@ -83,14 +88,12 @@ class FlexibleGripper(Scene):
                                    pos=[0, 0, -0.01]), margin)  # fmt: skip
 
         length = g.peg_length_mm * MM
-        palm_z = length
-        joint_z = palm_z + g.joint_to_palm_mm * MM
-        sensor_z = joint_z + g.sensor_to_joint_mm * MM
+        palm_z, joint_z, sensor_z = _heights(g)
         wrist = carriage.add_wrist(spec, carriage.add_carriage(spec))
         sensor = wrist.add_body(name="sensor", pos=[0, 0, sensor_z])
         sensor.gravcomp = 1.0
         sensor.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.005, 0, 0], contype=0, conaffinity=0, mass=0.05)
-        carriage.add_wrist_sensor(spec, sensor, pos=[0, 0, 0])
+        mount_sensors(spec, scenario, "wrist", sensor, [0, 0, 0])
 
         gripper = sensor.add_body(name="gripper", pos=[0, 0, joint_z - sensor_z])
         gripper.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.02, 0.02, 0.015], contype=0, conaffinity=0,
@@ -113,7 +116,14 @@ class FlexibleGripper(Scene):
         palm.add_site(name="tip", pos=[0, 0, -length])
         _set_joint_damping(spec, stiffness, g.joint_damping_ratio)
 
-        return compile_scene(spec, scenario, g, hole_r=hole_r, boxes=boxes, sensor_height_m=sensor_z)
+        return compile_scene(spec, scenario, polygon_facts(scenario, g, sensor_height_m=sensor_z))
+
+
+def _heights(g: FlexibleGripperParams) -> tuple[float, float, float]:
+    """Palm, flexible joint and F/T sensor above the peg tip (m)."""
+    palm_z = g.peg_length_mm * MM
+    joint_z = palm_z + g.joint_to_palm_mm * MM
+    return palm_z, joint_z, joint_z + g.sensor_to_joint_mm * MM
 
 
 def _set_joint_damping(spec: mujoco.MjSpec, stiffness: list[float], ratio: float) -> None:

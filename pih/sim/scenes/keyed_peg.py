@@ -11,10 +11,10 @@ import math
 import mujoco
 from pydantic import PositiveFloat, model_validator
 
+from pih.config import ScenarioSpec
 from pih.sim.physics import set_contact
-from pih.sim.scenes import BuiltScene, Scene
-from pih.sim.scenes.round_peg import RoundPegParams, Slot, build_round_scene
-from pih.spec import ScenarioSpec
+from pih.sim.scenes import BuiltScene, Scene, SceneFacts
+from pih.sim.scenes.round_peg import RoundPegParams, Slot, build_round_scene, polygon_facts
 
 MM = 1e-3
 
@@ -53,6 +53,11 @@ class KeyedPeg(Scene):
 
     name = "keyed_peg"
     Params = KeyedPegParams
+
+    @classmethod
+    def facts(cls, scenario: ScenarioSpec) -> SceneFacts:
+        g = KeyedPegParams.model_validate(scenario.geometry)
+        return polygon_facts(scenario, g, sensor_height_m=g.peg_length_mm * MM)
 
     def build(self, scenario: ScenarioSpec) -> BuiltScene:
         g = KeyedPegParams.model_validate(scenario.geometry)

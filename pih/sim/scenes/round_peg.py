@@ -9,10 +9,11 @@ from dataclasses import dataclass
 import mujoco
 from pydantic import Field, PositiveFloat, ValidationInfo, field_validator
 
-from pih.sim import carriage
+from pih.config import PhysicsSpec, ScenarioSpec, Strict
 from pih.sim.physics import apply_options, set_contact
+from pih.sim.robots import carriage
 from pih.sim.scenes import BuiltScene, Scene, SceneFacts
-from pih.spec import PhysicsSpec, ScenarioSpec, Strict
+from pih.sim.sensors import mount_sensors
 
 MM = 1e-3
 
@@ -78,15 +79,14 @@ def build_round_scene(
     slot: Slot | None = None,
     add_to_peg: Callable[[mujoco.MjsBody], None] | None = None,
 ) -> BuiltScene:
-    """Plate with a polygonal hole (and optional keyway slot), peg on the rig's carriage, compiled."""
+    """Plate with a polygonal hole (and optional keyway slot), peg on the carriage, compiled."""
     physics = scenario.physics
     margin = physics.margin_mm * MM
     spec = mujoco.MjSpec()
     spec.modelname = scenario.name
     apply_options(spec, physics)
 
-    hole_r = g.hole_diameter_mm * MM / 2 + margin
-    boxes = max(g.min_boxes, boxes_for_polygon_error(hole_r, g.polygon_error_um * 1e-6))
+    hole_r, boxes = hole_polygon(scenario, g)
     add_plate(spec, g, physics, hole_r=hole_r, boxes=boxes, margin=margin, slot=slot)
 
     body = carriage.add_carriage(spec)
@@ -104,24 +104,35 @@ def build_round_scene(
     if add_to_peg is not None:
         add_to_peg(peg)
     peg.add_site(name="tip", pos=[0, 0, 0])
-    carriage.add_wrist_sensor(spec, peg, pos=[0, 0, length])
+    mount_sensors(spec, scenario, "wrist", peg, [0, 0, length])
 
-    return compile_scene(spec, scenario, g, hole_r=hole_r, boxes=boxes, sensor_height_m=length)
+    return compile_scene(spec, scenario, polygon_facts(scenario, g, sensor_height_m=length))
 
 
-def compile_scene(
-    spec: mujoco.MjSpec, scenario: ScenarioSpec, g: RoundPegParams, *, hole_r: float, boxes: int, sensor_height_m: float
-) -> BuiltScene:
-    """Add the rig's drives, compile, and state the facts of a peg over a polygonal hole (plate top z = 0)."""
-    model, gains = carriage.compile_with_drives(spec, scenario.rig)
-    facts = SceneFacts(
+def hole_polygon(scenario: ScenarioSpec, g: RoundPegParams) -> tuple[float, int]:
+    """The ring's inner radius (the hole radius plus the contact margin) and its number of boxes."""
+    hole_r = g.hole_diameter_mm * MM / 2 + scenario.physics.margin_mm * MM
+    return hole_r, max(g.min_boxes, boxes_for_polygon_error(hole_r, g.polygon_error_um * 1e-6))
+
+
+def polygon_facts(scenario: ScenarioSpec, g: RoundPegParams, *, sensor_height_m: float) -> SceneFacts:
+    """The facts of a peg over a polygonal hole, plate top at z = 0."""
+    hole_r, boxes = hole_polygon(scenario, g)
+    return SceneFacts(
         radial_clearance_m=(g.hole_diameter_mm - g.peg_diameter_mm) * MM / 2,
         polygon_error_m=polygon_error(hole_r, boxes),
         insertion_depth_m=g.insertion_depth_mm * MM,
         surface_z_m=0.0,
         sensor_height_m=sensor_height_m,
+        peg_length_m=g.peg_length_mm * MM,
+        hole_radius_m=g.hole_diameter_mm * MM / 2,
     )
-    return BuiltScene(spec=spec, model=model, facts=facts, gains=gains)
+
+
+def compile_scene(spec: mujoco.MjSpec, scenario: ScenarioSpec, facts: SceneFacts) -> BuiltScene:
+    """Add the carriage's drives and compile."""
+    model = carriage.compile_with_drives(spec, carriage.CarriageParams.model_validate(scenario.robot.params))
+    return BuiltScene(spec=spec, model=model, facts=facts)
 
 
 def add_plate(
@@ -194,7 +205,7 @@ def _overlaps_slot(centre: tuple[float, float], half: tuple[float, float], angle
 
 
 class RoundPeg(Scene):
-    """Cylindrical peg on the rig's carriage above a plate whose hole is a ring of boxes (MuJoCo is convex-only).
+    """Cylindrical peg on the carriage above a plate whose hole is a ring of boxes (MuJoCo is convex-only).
 
     The boxes' inner faces sit at the hole radius plus the contact margin, so contacts, which start at the
     margin, act at the nominal radius. The plate top is z = 0; the peg tip starts above it.
@@ -202,6 +213,11 @@ class RoundPeg(Scene):
 
     name = "round_peg"
     Params = RoundPegParams
+
+    @classmethod
+    def facts(cls, scenario: ScenarioSpec) -> SceneFacts:
+        g = RoundPegParams.model_validate(scenario.geometry)
+        return polygon_facts(scenario, g, sensor_height_m=g.peg_length_mm * MM)
 
     def build(self, scenario: ScenarioSpec) -> BuiltScene:
         return build_round_scene(scenario, RoundPegParams.model_validate(scenario.geometry))

@@ -6,11 +6,12 @@ import math
 
 import pytest
 
-from pih.campaign import plan, select_strategies
+from pih.config import AzimuthSweep, Fixed, InitialErrorSpec
 from pih.errors import InputError
+from pih.load import load_campaign
+from pih.run.plan import plan, select_strategies
 from pih.sampling import sample_initial_error
 from pih.seeding import error_rng
-from pih.spec import AzimuthSweep, Fixed, InitialErrorSpec, load_campaign
 from tests.conftest import small_campaign
 
 FRICTION_SWEEP = [

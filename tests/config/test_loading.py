@@ -9,7 +9,7 @@ from typer.testing import CliRunner
 
 from pih.cli import app
 from pih.errors import InputError
-from pih.spec import load_campaign
+from pih.load import load_campaign
 from tests.conftest import REPO, small_campaign
 
 runner = CliRunner()
@@ -26,15 +26,28 @@ def run_and_expect_input_error(campaign: Path, tmp_path: Path, *fragments: str) 
 
 
 def test_every_shipped_campaign_validates(monkeypatch: pytest.MonkeyPatch) -> None:
-    """Each campaign validates, or (in a fresh clone) stops only on an untrained model, naming the command."""
+    """Each campaign validates; an untrained model (a fresh clone) is only a warning naming the command."""
     monkeypatch.chdir(REPO)
     for path in sorted((REPO / "campaigns").glob("*.yaml")):
-        try:
-            spec = load_campaign(path)
-        except InputError as exc:
-            assert "train it with: pih train configs/training/" in str(exc), str(exc)
-            continue
+        warnings: list[str] = []
+        spec = load_campaign(path, warnings=warnings)
         assert spec.trials >= 1 and spec.strategies
+        for warning in warnings:
+            assert warning.startswith(f"{path}:") and "train it with: pih train configs/training/" in warning
+
+
+def test_validate_of_the_shipped_campaigns_exits_0_on_a_fresh_clone(monkeypatch, tmp_path: Path) -> None:
+    """Untrained models warn (exit 0) and --strict makes them errors; the models folder here is empty."""
+    monkeypatch.chdir(REPO)
+    empty = tmp_path / "models"
+    empty.mkdir()
+    result = runner.invoke(app, ["validate", "campaigns/", "--models", str(empty)])
+    assert result.exit_code == 0, result.output
+    assert result.stdout.count("ok") == len(list((REPO / "campaigns").glob("*.yaml")))
+    assert "warning: campaigns/huang_circular.yaml:" in result.stderr and "pih train" in result.stderr
+    assert f"--models {empty}" in result.stderr  # the training command writes where the campaign will look
+    strict = runner.invoke(app, ["validate", "campaigns/", "--models", str(empty), "--strict"])
+    assert strict.exit_code == 2 and "huang_circular.yaml" in strict.stderr
 
 
 def test_misspelt_key_names_file_line_and_close_match(write_campaign, tmp_path: Path) -> None:
@@ -125,7 +138,9 @@ def test_tilt_rejected_on_a_scene_without_rotation(write_campaign, tmp_path: Pat
         "position": {"kind": "uniform_disc", "radius_mm": 0.3},
         "orientation": {"kind": "cone", "max_deg": 5},
     }
-    run_and_expect_input_error(write_campaign(small_campaign(initial_error=error)), tmp_path, "no rotational freedom")
+    run_and_expect_input_error(
+        write_campaign(small_campaign(initial_error=error)), tmp_path, "no rotational freedom", "flexible_gripper"
+    )
 
 
 def test_sampler_key_inside_union(write_campaign, tmp_path: Path) -> None:
@@ -144,3 +159,73 @@ def test_defaults_are_filled_into_the_resolved_spec(write_campaign) -> None:
     assert spec.scenario.geometry["hole_diameter_mm"] == 60.1
     with pytest.raises(InputError):
         load_campaign(write_campaign(small_campaign(strategies=[])))
+
+
+def test_an_alias_bomb_is_refused_at_once(write_campaign, tmp_path: Path) -> None:
+    """Nine levels of nine aliases (387 million nodes once expanded): exit 2 within a second, not minutes."""
+    import time
+
+    lines = ["a0: &a0 [x, x, x, x, x, x, x, x, x]"]
+    lines += [f"a{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 9)}]" for i in range(1, 9)]
+    path = write_campaign("\n".join([*lines, "name: bomb", "seed: *a8", "trials: 1"]) + "\n")
+    start = time.perf_counter()
+    result = runner.invoke(app, ["validate", str(path)])
+    assert time.perf_counter() - start < 1.0
+    assert result.exit_code == 2 and "expands to more than" in result.stderr and "alias" in result.stderr
+
+
+def test_a_recursive_alias_is_refused(write_campaign, tmp_path: Path) -> None:
+    run_and_expect_input_error(write_campaign("name: &n [*n]\n"), tmp_path, "refers to the node that contains it")
+
+
+@pytest.mark.parametrize(
+    ("override", "key", "shown"),
+    [
+        ({"max_radius_mm": True}, "max_radius_mm", "(got True)"),
+        ({"pitch_mm": "0.09"}, "pitch_mm", "(got '0.09')"),
+        ({"speed_mm_s": None}, "speed_mm_s", "(got None)"),
+    ],
+)
+def test_numbers_must_be_numbers(write_campaign, tmp_path: Path, override: dict, key: str, shown: str) -> None:
+    data = small_campaign(strategies=[{"from": "spiral_60mm", "params": override}])
+    run_and_expect_input_error(write_campaign(data), tmp_path, f"strategies[0].params.{key}", "valid number", shown)
+
+
+def test_booleans_must_be_booleans_and_counts_integers(write_campaign, tmp_path: Path) -> None:
+    data = small_campaign(scenario={"from": "round_60mm", "physics": {"from": "default", "multiccd": "no"}})
+    run_and_expect_input_error(write_campaign(data), tmp_path, "scenario.physics.multiccd", "valid boolean")
+    run_and_expect_input_error(write_campaign(small_campaign(trials=4.0)), tmp_path, "trials", "valid integer")
+
+
+def test_an_integer_is_still_a_valid_float(write_campaign) -> None:
+    data = small_campaign(strategies=[{"from": "spiral_60mm", "params": {"speed_mm_s": 3}}])
+    assert load_campaign(write_campaign(data)).strategies[0].params["speed_mm_s"] == 3.0
+
+
+def test_unknown_robot_key_and_sensor_kind_name_their_keys(write_campaign, tmp_path: Path) -> None:
+    data = small_campaign(scenario={"from": "round_60mm", "robot": {"servo_stifness_n_per_m": 1e5}})
+    run_and_expect_input_error(
+        write_campaign(data),
+        tmp_path,
+        "scenario.robot.servo_stifness_n_per_m",
+        "did you mean 'servo_stiffness_n_per_m'",
+    )
+    data = small_campaign(scenario={"from": "round_60mm", "sensors": {"wrist": {"kind": "wrenchh"}}})
+    run_and_expect_input_error(
+        write_campaign(data), tmp_path, "scenario.sensors.wrist.kind", "unknown sensor 'wrenchh'"
+    )
+
+
+def test_a_robot_that_lacks_its_sensor_is_refused(write_campaign, tmp_path: Path) -> None:
+    data = small_campaign(scenario={"from": "round_60mm", "robot": {"wrench_sensor": "ft"}})
+    run_and_expect_input_error(write_campaign(data), tmp_path, "reads a wrench sensor named 'ft'", "wrist (wrench)")
+
+
+def test_a_strategy_whose_primitives_the_robot_lacks_is_refused(write_campaign, tmp_path: Path) -> None:
+    data = small_campaign(strategies=["car"], reference=None)
+    run_and_expect_input_error(
+        write_campaign(data), tmp_path, "strategies[0] (CaR)", "needs the carriage primitives spin (a rotating palm), "
+        "tilt (a tilting wrist), which scene 'round_peg' does not give", "scenes that do: flexible_gripper",
+    )  # fmt: skip
+    result = runner.invoke(app, ["validate", str(write_campaign(data))])
+    assert result.exit_code == 2 and "needs the carriage primitives spin" in result.stderr

@@ -16,9 +16,6 @@ import pandas as pd
 from pih.report.cells import num, pct
 from pih.report.stats import wilson_interval
 
-CAR = "car"
-CONTACT_ESTIMATE = "contact_estimate"
-
 
 def top_of_peg_xy_mm(frame: pd.DataFrame, peg_length_mm: float) -> tuple[pd.Series, pd.Series]:
     """Start position of the peg's top: the sampled tip offset plus the lean of the peg (tilt about the tip)."""
@@ -28,10 +25,9 @@ def top_of_peg_xy_mm(frame: pd.DataFrame, peg_length_mm: float) -> tuple[pd.Seri
     return frame["initial_error.x_mm"] + lean * np.cos(azimuth), frame["initial_error.y_mm"] + lean * np.sin(azimuth)
 
 
-def with_top_distance(frame: pd.DataFrame, campaign: dict[str, Any]) -> pd.DataFrame:
+def with_top_distance(frame: pd.DataFrame, peg_length_mm: float) -> pd.DataFrame:
     """The frame with `top_x_mm`, `top_y_mm` and `top_distance_mm` added."""
-    length = float(campaign["scenario"]["geometry"].get("peg_length_mm", 0.0))
-    x, y = top_of_peg_xy_mm(frame, length)
+    x, y = top_of_peg_xy_mm(frame, peg_length_mm)
     return frame.assign(top_x_mm=x, top_y_mm=y, top_distance_mm=np.hypot(x, y))
 
 
@@ -126,23 +122,4 @@ def table_i_markdown(groups: list[tuple[str, pd.DataFrame]], reference: dict[str
             f" | {num(std)} | {num(float(errors.max()) if len(errors) else math.nan)} | "
             f"{num(paper.get('mean_abs_error_deg'))} | {num(paper.get('std_error_deg'))} |"
         )
-    return lines
-
-
-def car_sections(frame: pd.DataFrame, campaign: dict[str, Any], order: list[str]) -> list[str]:
-    """report.md sections for the CaR paper's tables, for the arms of this run that they apply to."""
-    if frame.empty or "strategy_name" not in frame:
-        return []
-    reference = campaign.get("reference") or {}
-    labels = [label for label in order if label in set(frame["strategy"])]
-    lines: list[str] = []
-    frame = with_top_distance(frame, campaign) if "initial_error.x_mm" in frame else frame
-    for label in labels:
-        group = frame[frame["strategy"] == label]
-        if group["strategy_name"].iloc[0] == CAR:
-            lines += ["", *table_ii_markdown(label, group, reference.get("table", {}))]
-    estimates = [(lb, frame[frame["strategy"] == lb]) for lb in labels
-                 if frame.loc[frame["strategy"] == lb, "strategy_name"].iloc[0] == CONTACT_ESTIMATE]  # fmt: skip
-    if estimates:
-        lines += ["", *table_i_markdown(estimates, reference.get("strategies", {}))]
     return lines

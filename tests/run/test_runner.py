@@ -12,9 +12,10 @@ from pathlib import Path
 
 import pytest
 
-from pih.campaign import CampaignInterrupted, rows_equal_except_wall, run_campaign
 from pih.errors import InputError
-from pih.spec import load_campaign
+from pih.load import load_campaign
+from pih.rows import differing_fields
+from pih.run.runner import CampaignInterrupted, run_campaign
 from pih.store import RunDirectory
 from tests.conftest import small_campaign
 
@@ -81,10 +82,28 @@ def test_resume_refuses_a_changed_campaign(write_campaign, tmp_path: Path) -> No
     run = RunDirectory(tmp_path / "run")
     run_campaign(load_campaign(write_campaign(small_campaign(trials=1))), run, jobs=1)
     changed = load_campaign(write_campaign(small_campaign(trials=1, seed=12)))
-    with pytest.raises(InputError, match="campaign changed since this run started"):
+    with pytest.raises(InputError, match=r"campaign changed since this run started \(seed: 11 → 12; hash"):
         run_campaign(changed, run, jobs=1, resume=True)
     with pytest.raises(InputError, match="already holds files"):
         run_campaign(changed, run, jobs=1)
+
+
+def test_resume_drops_a_cut_short_line_and_says_which_trial(serial_rows, write_campaign, tmp_path: Path) -> None:
+    spec = load_campaign(write_campaign(small_campaign()))
+    run = RunDirectory(tmp_path / "run")
+
+    def stop_after_two(row: dict) -> None:
+        if len(run.read_rows()[0]) == 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(CampaignInterrupted):
+        run_campaign(spec, run, jobs=1, on_row=stop_after_two)
+    with run.trials_path.open("a") as handle:
+        handle.write('{"trial": 2, "strategy": "Archimedes spiral", "fin')  # killed while writing trial 2's row
+    notices: list[str] = []
+    run_campaign(spec, run, jobs=1, resume=True, on_notice=notices.append)
+    assert len(notices) == 1 and "line 3, trial 2 of 'Archimedes spiral'" in notices[0] and "runs again" in notices[0]
+    assert comparable(run.read_rows()[0]) == serial_rows
 
 
 def test_killed_subprocess_run_resumes_to_the_same_rows(serial_rows, write_campaign, tmp_path: Path) -> None:
@@ -120,8 +139,8 @@ def test_killed_subprocess_run_resumes_to_the_same_rows(serial_rows, write_campa
 
 
 def test_row_comparison_ignores_wall_time_only() -> None:
-    assert rows_equal_except_wall({"a": 1, "wall_s": 1}, {"a": 1, "wall_s": 2}) == []
-    assert rows_equal_except_wall({"a": 1.0}, {"a": 1.0000001}) == ["a"]
+    assert differing_fields({"a": 1, "wall_s": 1}, {"a": 1, "wall_s": 2}) == []
+    assert differing_fields({"a": 1.0}, {"a": 1.0000001}) == ["a"]
 
 
 def test_ctrl_c_on_a_parallel_run_says_how_to_resume(serial_rows, write_campaign, tmp_path: Path) -> None:

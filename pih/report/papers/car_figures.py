@@ -1,19 +1,17 @@
 """The CaR paper's figures from a run (paper 001): 14 (start positions by the attempt that succeeded),
-15 (success against inclination and distance) and 9 (the peg-centre path while turning each way)."""
+15 (outcome against inclination and distance) and 9 (the peg-centre path while turning each way)."""
 
 from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from pih.report.car_tables import CAR, success_attempt, with_top_distance
-from pih.report.summary import rows_frame
-from pih.store import label_slug, trace_name
+from pih.report.figures import trace_path_columns
+from pih.report.papers.car_tables import success_attempt
 
 OUTCOMES = (  # the paper's colours: first, second, third success, failure
     ("first attempt", 1.0, "tab:blue", "o"),
@@ -30,21 +28,25 @@ def start_positions_figure(label: str, group: pd.DataFrame, target: Path) -> Pat
     outcome = success_attempt(group)
     for name, k, colour, marker in OUTCOMES:
         hit = outcome == k
-        ax.scatter(group.loc[hit, "top_x_mm"], group.loc[hit, "top_y_mm"], c=colour, marker=marker, s=22, label=name)
+        ax.scatter(group.loc[hit, "top_x_mm"], group.loc[hit, "top_y_mm"], c=colour, marker=marker, s=22,
+                   label=f"{name} ({int(hit.sum())})")  # fmt: skip
     failed = outcome.isna()
     ax.scatter(group.loc[failed, "top_x_mm"], group.loc[failed, "top_y_mm"], c=FAILURE_COLOUR, marker="x", s=22,
-               label="failure")  # fmt: skip
+               label=f"failure ({int(failed.sum())})")  # fmt: skip
     angle = np.linspace(0, 2 * math.pi, 200)
     for radius, colour in ((2.0, "red"), (4.0, "green")):
         ax.plot(radius * np.cos(angle), radius * np.sin(angle), color=colour, lw=1, label=f"{radius:g} mm")
-    ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal", title=f"Start of the peg top: {label}")
+    ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal",
+           title=f"{label}: start of the peg top by the attempt that succeeded ({len(group)} trials)")  # fmt: skip
+    ax.title.set_fontsize(9)
     ax.legend(fontsize=7, loc="upper right")
     fig.savefig(target, dpi=120)
     return target
 
 
 def success_distribution_figure(label: str, group: pd.DataFrame, target: Path) -> Path:
-    """Figure 15: share of trials by outcome, against the inclination (1° bins) and the top's distance (1 mm)."""
+    """Figure 15: share of trials by outcome, against the inclination (1° bins) and the top's distance (1 mm),
+    each bar topped by its number of trials."""
     fig = Figure(figsize=(10, 3.8), layout="constrained")
     outcome = success_attempt(group)
     columns = [(name, colour, outcome == k) for name, k, colour, _ in OUTCOMES]
@@ -59,62 +61,43 @@ def success_distribution_figure(label: str, group: pd.DataFrame, target: Path) -
     ):
         bins = np.floor(values / width).astype(int)
         edges = np.arange(bins.min(), bins.max() + 1) if len(bins) else np.array([], dtype=int)
+        centres = edges * width + width / 2
         bottom = np.zeros(len(edges))
         totals = np.array([(bins == e).sum() for e in edges], dtype=float)
         for name, colour, mask in columns:
             share = np.array([((bins == e) & mask).sum() for e in edges]) / np.where(totals > 0, totals, 1)
-            ax.bar(edges * width + width / 2, 100 * share, width=0.9 * width, bottom=100 * bottom, color=colour,
-                   label=name)  # fmt: skip
+            ax.bar(centres, 100 * share, width=0.9 * width, bottom=100 * bottom, color=colour, label=name)
             bottom += share
-        ax.set(xlabel=xlabel, ylabel="share of trials (%)", ylim=(0, 100))
-    fig.axes[0].legend(fontsize=7)
-    fig.suptitle(f"Outcome by inclination and distance: {label}")
+        for x, n in zip(centres, totals, strict=True):
+            if n:
+                ax.annotate(f"n={int(n)}", (x, 100), xytext=(0, 2), textcoords="offset points", ha="center",
+                            fontsize=7)  # fmt: skip
+        ax.set(xlabel=xlabel, ylabel="share of trials (%)", ylim=(0, 110))
+    fig.axes[0].legend(fontsize=7, loc="lower left")
+    fig.suptitle(f"{label}: outcome by inclination and by distance ({len(group)} trials; n = trials per bar)")
     fig.savefig(target, dpi=120)
     return target
 
 
-def turning_path_figure(trace_csv: Path, hole_radius_mm: float, target: Path) -> Path | None:
+def turning_path_figure(trace_csv: Path, hole_radius_mm: float | None, title: str, target: Path) -> Path | None:
     """Figure 9: the peg-centre path while the palm turns counterclockwise and clockwise, hole edge drawn."""
     trace = pd.read_csv(trace_csv)
     if "spin_rad_s" not in trace or not (trace["spin_rad_s"] != 0).any():
         return None
     fig = Figure(figsize=(5.5, 5), layout="constrained")
     ax = fig.add_subplot()
-    x, y = trace["x_m"] * 1e3, trace["y_m"] * 1e3
+    x_column, y_column = trace_path_columns(trace)
+    x, y = trace[x_column] * 1e3, trace[y_column] * 1e3
     for sign, colour, width, name in ((1, "tab:blue", 3.0, "counterclockwise"), (-1, "tab:orange", 1.0, "clockwise")):
         turning = np.sign(trace["spin_rad_s"]) == sign  # the broad ccw line shows under a cw path that retraces it
         ax.plot(x.where(turning), y.where(turning), color=colour, lw=width, alpha=0.8, label=f"turning {name}")
     ax.plot(x.iloc[0], y.iloc[0], "go", ms=5, label="start")
-    angle = np.linspace(0, 2 * math.pi, 200)
-    ax.plot(hole_radius_mm * np.cos(angle), hole_radius_mm * np.sin(angle), "k", lw=0.8, label="hole edge")
+    if hole_radius_mm:
+        angle = np.linspace(0, 2 * math.pi, 200)
+        ax.plot(hole_radius_mm * np.cos(angle), hole_radius_mm * np.sin(angle), "k", lw=0.8, label="hole edge")
     ax.plot(0, 0, "k+", ms=8)
-    ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal", title=f"Peg-centre path: {trace_csv.stem}")
+    ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal", title=title)
+    ax.title.set_fontsize(9)
     ax.legend(fontsize=7)
     fig.savefig(target, dpi=120)
     return target
-
-
-def write_car_figures(run_path: Path, rows: list[dict[str, Any]], manifest: dict[str, Any]) -> list[Path]:
-    """Figures 14 and 15 for each CaR arm of the run, figure 9 for each traced CaR trial."""
-    frame = rows_frame(rows)
-    if frame.empty or "strategy_name" not in frame or "initial_error.x_mm" not in frame:
-        return []
-    campaign = manifest["campaign"]
-    frame = with_top_distance(frame, campaign)
-    figures = []
-    car_labels = []
-    for label, group in frame.groupby("strategy", sort=False):
-        if group["strategy_name"].iloc[0] != CAR:
-            continue
-        car_labels.append(str(label))
-        slug = label_slug(str(label))
-        figures.append(start_positions_figure(str(label), group, run_path / f"fig14-start-{slug}.png"))
-        figures.append(success_distribution_figure(str(label), group, run_path / f"fig15-outcome-{slug}.png"))
-    hole_radius = float(campaign["scenario"]["geometry"].get("hole_diameter_mm", 0.0)) / 2
-    for label in car_labels:
-        for trial in sorted(frame.loc[frame["strategy"] == label, "trial"]):
-            trace_csv = run_path / "traces" / trace_name(int(trial), label)
-            target = run_path / f"fig9-path-{trace_csv.stem}.png"
-            if trace_csv.is_file() and (figure := turning_path_figure(trace_csv, hole_radius, target)) is not None:
-                figures.append(figure)
-    return figures

@@ -6,12 +6,14 @@ import math
 
 import pytest
 
-from pih.report.car_tables import car_sections, estimate_errors_deg, table_ii, with_top_distance
-from pih.report.summary import rows_frame
+from pih.report.papers.car import CaRSection
+from pih.report.papers.car_tables import estimate_errors_deg, table_ii, with_top_distance
+from pih.report.view import RunView, rows_frame
 
-CAMPAIGN = {
-    "scenario": {"geometry": {"peg_length_mm": 50.0}},
-    "reference": {"table": {"within 2 mm": {"success_rate": 1.0, "mean_time_s": 7.89}, "made up": {}}},
+PEG_LENGTH_MM = 50.0
+MANIFEST = {
+    "campaign": {"reference": {"table": {"within 2 mm": {"success_rate": 1.0, "mean_time_s": 7.89}, "made up": {}}}},
+    "arms": [{"label": "CaR", "strategy": "car", "facts": {"peg_length_m": 0.05}}],
 }
 
 
@@ -32,12 +34,12 @@ ROWS = [
 
 
 def test_top_of_peg_includes_the_lean() -> None:
-    frame = with_top_distance(rows_frame(ROWS), CAMPAIGN)
+    frame = with_top_distance(rows_frame(ROWS), PEG_LENGTH_MM)
     assert frame.loc[1, "top_distance_mm"] == pytest.approx(3.0 - 50.0 * math.sin(math.radians(2.0)))
 
 
 def test_table_ii_rows() -> None:
-    rows = {r["row"]: r for r in table_ii(with_top_distance(rows_frame(ROWS), CAMPAIGN))}
+    rows = {r["row"]: r for r in table_ii(with_top_distance(rows_frame(ROWS), PEG_LENGTH_MM))}
     assert (rows["within 2 mm"]["trials"], rows["within 2 mm"]["successes"]) == (2, 2)
     assert rows["within 2 mm"]["mean_time_s"] == pytest.approx(4.0)
     assert (rows["within 4 mm"]["trials"], rows["within 4 mm"]["successes"]) == (4, 3)
@@ -48,7 +50,7 @@ def test_table_ii_rows() -> None:
 
 
 def test_report_section_prints_the_paper_beside_and_keeps_unmatched_reference_rows() -> None:
-    text = "\n".join(car_sections(rows_frame(ROWS), CAMPAIGN, ["CaR"]))
+    text = "\n".join(CaRSection().markdown(RunView(MANIFEST, ROWS), ["CaR"]))
     assert "| within 2 mm | 2 | 100.0 % [" in text and "| 100.0 % | 4.00 | 7.89 |" in text
     assert "| made up (paper only) |" in text
 

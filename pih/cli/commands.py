@@ -1,0 +1,53 @@
+"""The Typer app: every command, registered here; their heavy imports happen inside them."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+import pih
+from pih.cli import bench, listing, report, run, train, validate
+from pih.cli.common import ClickStyleCommand
+
+app = typer.Typer(
+    name="pih",
+    help=(
+        "Run peg-in-hole search strategies through randomized MuJoCo campaigns and compare them with the papers.\n\n"
+        "Example: pih run campaign quickstart"
+    ),
+    no_args_is_help=True,
+    add_completion=False,
+    rich_markup_mode=None,
+)
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"pih {pih.__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _options(
+    version: Annotated[
+        bool, typer.Option("--version", callback=_version, is_eager=True, help="Print pih's version and exit.")
+    ] = False,
+) -> None:
+    """Run peg-in-hole search strategies through randomized MuJoCo campaigns."""
+
+
+app.add_typer(run.app, name="run", short_help="Run a campaign, or replay one trial of a run directory.")
+app.command(
+    "report", short_help="Rebuild summary.csv, report.md and figures of a run directory.", cls=ClickStyleCommand
+)(report.report)
+app.command(
+    "validate", short_help="Check campaign files and their fragments without running them.", cls=ClickStyleCommand
+)(validate.validate)
+app.command("list", short_help="List strategies, scenarios or campaigns.", cls=ClickStyleCommand)(listing.list_items)
+app.command(
+    "train", short_help="Collect an F/T dataset in simulation and train the classifiers.", cls=ClickStyleCommand
+)(train.train)
+app.command("bench", short_help="Measure speed: real-time factor, overhead, --jobs scaling.", cls=ClickStyleCommand)(
+    bench.bench
+)

@@ -1,0 +1,131 @@
+"""A campaign: seeded trials of strategies (and their variants) on one scenario, and the paper's figures."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Annotated, Any
+
+from pydantic import Field, NonNegativeFloat, NonNegativeInt, PositiveFloat, PositiveInt, model_validator
+
+from pih.config.base import Strict, deep_merge, spec_hash
+from pih.config.samplers import InitialErrorSpec
+from pih.config.scenario import ScenarioSpec
+from pih.registry import close_matches
+
+
+class LimitsSpec(Strict):
+    """Per-trial simulated-time budget and the safety stop (|F| ≥ 50 N or |M| ≥ 5 N·m, paper 000 IV)."""
+
+    time_budget_s: PositiveFloat = 60.0
+    max_force_n: PositiveFloat = 50.0
+    max_moment_nm: PositiveFloat = 5.0
+
+
+class StrategySpec(Strict):
+    """One strategy of a campaign: registered name, the label its rows carry, and its params (validated by
+    the strategy's own `Params` in `pih.load`)."""
+
+    name: str
+    label: str = ""
+    params: dict[str, Any] = {}
+
+    @model_validator(mode="after")
+    def _default_label(self) -> StrategySpec:
+        if not self.label:
+            object.__setattr__(self, "label", self.name)
+        return self
+
+
+class ReferenceRow(Strict):
+    """What the paper reports for one strategy: printed beside the simulation, never fed into it."""
+
+    success_rate: Annotated[float, Field(ge=0, le=1)] | None = None
+    mean_time_s: NonNegativeFloat | None = None
+    std_time_s: NonNegativeFloat | None = None
+    accuracy: Annotated[float, Field(ge=0, le=1)] | None = None
+    mean_abs_error_deg: NonNegativeFloat | None = None
+    std_error_deg: NonNegativeFloat | None = None
+    note: str = ""
+
+
+class ReferenceSpec(Strict):
+    """The paper's figures: per strategy label, and per row of a paper table the report rebuilds
+    (`table`: row name → figures, e.g. Table II's "within 2 mm"); printed beside, never fed in."""
+
+    source: str
+    strategies: dict[str, ReferenceRow] = {}
+    table: dict[str, ReferenceRow] = {}
+
+
+class VariantSpec(Strict):
+    """One arm of a sweep: overrides deep-merged into the campaign's scenario, every strategy's params and the
+    initial error. Each strategy runs once per variant, labelled "<label> [<variant>]", from the same starts."""
+
+    name: Annotated[str, Field(min_length=1)]
+    scenario: dict[str, Any] = {}
+    params: dict[str, Any] = {}
+    initial_error: dict[str, Any] = {}
+
+
+@dataclass(frozen=True)
+class Arm:
+    """What one labelled column of a campaign runs: a strategy under one variant's scenario and errors."""
+
+    label: str
+    variant: str | None
+    strategy: StrategySpec
+    scenario: ScenarioSpec
+    initial_error: InitialErrorSpec
+
+
+class CampaignSpec(Strict):
+    """A randomized campaign: `trials` starts drawn from `seed`, each run by every strategy."""
+
+    name: Annotated[str, Field(pattern=r"^[A-Za-z0-9_.-]+$")]
+    description: str = ""
+    seed: NonNegativeInt
+    trials: PositiveInt
+    scenario: ScenarioSpec
+    initial_error: InitialErrorSpec
+    limits: LimitsSpec = LimitsSpec()
+    strategies: Annotated[list[StrategySpec], Field(min_length=1)]
+    reference: ReferenceSpec | None = None
+    trace_trials: list[NonNegativeInt] = []
+    variants: list[VariantSpec] = []
+
+    def arms(self) -> list[Arm]:
+        """Strategies × variants, in the campaign's order (one arm per strategy when there are no variants)."""
+        if not self.variants:
+            return [Arm(s.label, None, s, self.scenario, self.initial_error) for s in self.strategies]
+        arms = []
+        for variant in self.variants:
+            scenario = ScenarioSpec.model_validate(deep_merge(self.scenario.model_dump(), variant.scenario))
+            error = InitialErrorSpec.model_validate(deep_merge(self.initial_error.model_dump(), variant.initial_error))
+            for s in self.strategies:
+                strategy = s.model_copy(update={"params": deep_merge(s.params, variant.params)})
+                arms.append(Arm(f"{s.label} [{variant.name}]", variant.name, strategy, scenario, error))
+        return arms
+
+    @model_validator(mode="after")
+    def _labels_unique_and_referenced(self) -> CampaignSpec:
+        names = [v.name for v in self.variants]
+        if len(set(names)) != len(names):
+            repeated = sorted({n for n in names if names.count(n) > 1})
+            raise ValueError(f"variant names must be unique; repeated: {', '.join(repeated)}")
+        labels = [s.label for s in self.strategies]
+        dupes = sorted({x for x in labels if labels.count(x) > 1})
+        if dupes:
+            raise ValueError(f"strategy labels must be unique; repeated: {', '.join(dupes)}")
+        labels += [f"{s.label} [{v}]" for v in names for s in self.strategies]
+        if self.reference:
+            for label in self.reference.strategies:
+                if label not in labels:
+                    raise ValueError(
+                        f"reference.strategies names {label!r}, which is no strategy label of this campaign"
+                        f"{close_matches(label, labels)}; labels: {', '.join(labels)}"
+                    )
+        return self
+
+    def content_hash(self) -> str:
+        """SHA-256 of the resolved spec: resume refuses a run directory whose hash differs."""
+        return spec_hash(self)

@@ -1,0 +1,67 @@
+"""How a trial's starting error is drawn: position samplers and orientation samplers, tagged by `kind`."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal, Union
+
+from pydantic import Field, PositiveFloat
+
+from pih.config.base import Strict
+
+
+class UniformDisc(Strict):
+    """Offset uniform over a disc (area-uniform, not radius-uniform)."""
+
+    kind: Literal["uniform_disc"]
+    radius_mm: PositiveFloat
+
+
+class UniformSquare(Strict):
+    """Offset uniform over a square of side 2·half_width centred on the hole axis."""
+
+    kind: Literal["uniform_square"]
+    half_width_mm: PositiveFloat
+
+
+class Normal(Strict):
+    """Offset with independent normal x and y, optionally redrawn beyond max_mm."""
+
+    kind: Literal["normal"]
+    sigma_mm: PositiveFloat
+    max_mm: PositiveFloat | None = None
+
+
+class Fixed(Strict):
+    """The same offset in every trial (a sweep over another error, or a floor with no hole)."""
+
+    kind: Literal["fixed"]
+    x_mm: float = 0.0
+    y_mm: float = 0.0
+
+
+class OrientationCone(Strict):
+    """Tilt of the peg axis: azimuth uniform in [0, 360), inclination uniform in [0, max_deg]."""
+
+    kind: Literal["cone"]
+    max_deg: Annotated[float, Field(gt=0, lt=90)]
+
+
+class AzimuthSweep(Strict):
+    """Tilt of the peg axis by `inclination_deg` toward azimuths 0, step, 2·step, ... (trial i: (i mod n)·step),
+    so trials = repetitions × 360/step covers each direction equally (paper 001, III-B)."""
+
+    kind: Literal["azimuth_sweep"]
+    inclination_deg: Annotated[float, Field(gt=0, lt=90)]
+    azimuth_step_deg: Annotated[float, Field(gt=0, le=360)] = 10.0
+
+
+PositionError = Annotated[Union[UniformDisc, UniformSquare, Normal, Fixed], Field(discriminator="kind")]  # noqa: UP007
+OrientationError = Annotated[Union[OrientationCone, AzimuthSweep], Field(discriminator="kind")]  # noqa: UP007
+UNION_TAGS = frozenset({"uniform_disc", "uniform_square", "normal", "fixed", "cone", "azimuth_sweep"})
+
+
+class InitialErrorSpec(Strict):
+    """How each trial's starting error is drawn; the same draw is used for every strategy."""
+
+    position: PositionError
+    orientation: OrientationError | None = None

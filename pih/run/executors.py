@@ -1,0 +1,81 @@
+"""Where trials run: executors registered by name through the `pih.executors` entry-point group.
+
+An executor maps a picklable function over tasks and yields results as they finish, in any order. `serial`
+runs them in this process; `process` in a pool of worker processes (workers ignore Ctrl-C: the parent alone
+handles it and stops the pool). A distributed engine needs only the same two methods.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import os
+import signal
+from abc import ABC, abstractmethod
+from collections.abc import Callable, Iterable, Iterator
+from typing import Any, ClassVar
+
+from pih.registry import Registry
+
+
+class Executor(ABC):
+    """Runs tasks and yields their results as they finish (in any order)."""
+
+    name: ClassVar[str]
+
+    def __init__(self, jobs: int) -> None:
+        self.jobs = jobs
+
+    @abstractmethod
+    def map_unordered(self, fn: Callable[[Any], Any], tasks: Iterable[Any]) -> Iterator[Any]: ...
+
+    def close(self) -> None:  # noqa: B027 - nothing to stop for executors that run in this process
+        """Stop at once, dropping unfinished work (used on Ctrl-C)."""
+
+
+class SerialExecutor(Executor):
+    """Every task in this process, one after another (`jobs` is ignored)."""
+
+    name = "serial"
+
+    def map_unordered(self, fn: Callable[[Any], Any], tasks: Iterable[Any]) -> Iterator[Any]:
+        for task in tasks:
+            yield fn(task)
+
+
+def _ignore_sigint() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and stops the pool
+
+
+class ProcessPoolExecutor(Executor):
+    """`jobs` worker processes on this machine."""
+
+    name = "process"
+
+    def __init__(self, jobs: int) -> None:
+        super().__init__(jobs)
+        self._pool = cf.ProcessPoolExecutor(max_workers=jobs, initializer=_ignore_sigint)
+
+    def map_unordered(self, fn: Callable[[Any], Any], tasks: Iterable[Any]) -> Iterator[Any]:
+        futures = [self._pool.submit(fn, task) for task in tasks]
+        for future in cf.as_completed(futures):
+            yield future.result()
+        self._pool.shutdown()
+
+    def close(self) -> None:
+        for process in list(getattr(self._pool, "_processes", {}).values()):
+            process.terminate()
+        self._pool.shutdown(wait=False, cancel_futures=True)
+
+
+EXECUTORS: Registry[Executor] = Registry("executor", "pih.executors")
+
+
+def make_executor(jobs: int, name: str | None = None) -> Executor:
+    """The named executor with `jobs` workers; without a name, serial for one job and a process pool otherwise."""
+    if name is None:
+        name = "serial" if jobs <= 1 else "process"
+    return EXECUTORS.get(name)(jobs)
+
+
+def default_jobs() -> int:
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1

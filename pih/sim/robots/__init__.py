@@ -1,0 +1,51 @@
+"""Robots: what holds the peg, each a kind registered through the `pih.robots` entry-point group.
+
+A robot kind is one class. Its `Params` are the scenario's `robot:` keys; its module has the model-building
+helpers the scenes that mount it use; and an instance, bound to a trial's `Rig`, is the typed interface a
+strategy drives: `Strategy.run(rig, rng)` gets it as `rig`. Optional primitives (a tilting wrist, a rotating
+palm) are `features` the scene declares; a strategy names those it needs and is refused before anything
+runs on a scene whose robot lacks one.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from typing import Any, ClassVar
+
+from pih.config import Strict
+from pih.registry import Registry
+from pih.sim.rig import Rig
+from pih.sim.sensors import Sensor
+
+
+class RobotParams(Strict):
+    """Base of every robot kind's parameters."""
+
+
+class Robot(ABC):
+    """One trial's robot: built on the rig's clock, given the trial's sensors by name."""
+
+    name: ClassVar[str]  # the kind, e.g. "carriage"
+    Params: ClassVar[type[RobotParams]] = RobotParams
+    optional_features: ClassVar[dict[str, str]] = {}  # feature -> what the scene must build for it
+
+    def __init__(self, rig: Rig, params: RobotParams, sensors: dict[str, Sensor]) -> None:
+        self.rig = rig
+        self.params = params
+
+    @classmethod
+    def required_sensors(cls, params: RobotParams) -> dict[str, str]:
+        """Sensor name -> kind this robot reads (checked against the scenario before anything runs)."""
+        return {}
+
+    @abstractmethod
+    def place(self, initial_error: dict[str, float]) -> None:
+        """Put the robot at the trial's sampled start, settled and tared, and hand the rig to the strategy."""
+
+    @property
+    def notes(self) -> dict[str, Any]:
+        """The strategy's running notes (its own row fields), kept even when a stop ends the trial."""
+        return self.rig.notes
+
+
+ROBOTS: Registry[Robot] = Registry("robot", "pih.robots")

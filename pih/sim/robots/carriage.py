@@ -1,0 +1,438 @@
+"""The robot every planar scene shares: a carriage on x/y/z slides that carries the peg.
+
+In the plane the carriage is a stiff position servo with velocity feed-forward (a position actuator
+plus a velocity actuator per axis). Along the insertion axis it is force-controlled: a motor gives the
+press force and a damper sets the free approach speed (force / damping), so contact starts gently and
+a peg over the hole falls in at a bounded speed. Gravity is compensated, as a robot holding a tool does;
+the wrist sensor still feels the peg's weight, which is tared away at the start.
+
+A scene may give the carriage a tilting wrist (feature `tilt`) and a rotating palm (feature `spin`).
+`Carriage` is the typed interface strategies drive: it knows where the robot commands the peg (as a robot
+does); the true offset from the hole is ground truth, kept for rows, never a reading to steer by.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import mujoco
+import numpy as np
+from pydantic import PositiveFloat
+
+from pih.sim.rig import Rig
+from pih.sim.robots import Robot, RobotParams
+from pih.sim.sensors import Sensor
+from pih.sim.sensors.wrench import WrenchSensor, contact_point
+
+MM = 1e-3
+CARRIAGE = "carriage"
+SLIDES = ("x", "y", "z")
+SERVO = {"x": "servo_x", "y": "servo_y"}
+FEED = {"x": "feed_x", "y": "feed_y"}
+AXIAL_DAMPER = "damp_z"
+PRESS = "press_z"
+TILT = {"x": "tilt_x", "y": "tilt_y"}
+TILT_SERVO = {"x": "servo_tilt_x", "y": "servo_tilt_y"}
+SPIN = "spin"
+SPIN_DRIVE = "drive_spin"
+CARRIAGE_MASS_KG = 0.5
+WRIST = "wrist"
+TILT_STIFFNESS_NM_PER_RAD = 2000.0  # a robot wrist holding its pose: stiff next to any flexible joint it carries
+SPIN_DAMPING_NMS_PER_RAD = 0.2  # the palm's speed loop: with the rotor's inertia, a 1 ms time constant
+SPIN_ARMATURE_KG_M2 = 2e-4  # a geared servo's rotor inertia seen at the palm (gear² × rotor): it, not the
+# 6e-6 kg·m² peg, sets how the palm answers a torque; without it the speed loop chattered the contact
+SPIN_TORQUE_LIMIT_NM = 0.3  # a small gripper servo stalls here: a jammed peg is not wrenched at kN
+_FREE_FALL_MARGIN_M = 2e-3  # travel past the surface that means the peg went straight into the hole
+_HOLD_STIFFNESS_N_PER_M = 1.0e5  # a position-held robot axis, as stiff as the in-plane servo
+_TAUGHT_TOLERANCE_M = 1e-6  # the start puts the hanging peg's tip this close to the sampled offset
+_MAX_SETTLE_PERIODS = 20
+
+
+class CarriageParams(RobotParams):
+    """The robot holding the peg: a stiff in-plane position servo and an axial force (admittance) axis."""
+
+    servo_stiffness_n_per_m: PositiveFloat = 1.0e5
+    servo_damping_ratio: PositiveFloat = 1.0
+    axial_damping_n_s_per_m: PositiveFloat = 1000.0
+    approach_gap_mm: PositiveFloat = 0.5
+    touch_force_n: PositiveFloat = 2.0
+    press_ramp_s: PositiveFloat = 0.1
+    spin_ramp_s: PositiveFloat = 0.2
+    wrench_sensor: str = "wrist"
+
+
+# --------------------------------------------------------------------------- building the model
+
+
+def add_carriage(spec: mujoco.MjSpec) -> mujoco.MjsBody:
+    """The carriage on three slides; its origin is the peg tip's mount, so the slides' qpos is the tip position."""
+    body = spec.worldbody.add_body(name=CARRIAGE, pos=[0.0, 0.0, 0.0])
+    body.gravcomp = 1.0
+    body.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.005, 0, 0], contype=0, conaffinity=0, mass=CARRIAGE_MASS_KG
+    )
+    for name, axis in zip(SLIDES, ((1, 0, 0), (0, 1, 0), (0, 0, 1)), strict=True):
+        body.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=list(axis))
+    return body
+
+
+def add_wrist(spec: mujoco.MjSpec, carriage: mujoco.MjsBody) -> mujoco.MjsBody:
+    """A wrist that tilts the tool about the carriage origin (the peg tip's mount): two position-held hinges."""
+    body = carriage.add_body(name=WRIST)
+    body.gravcomp = 1.0
+    body.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.005, 0, 0], contype=0, conaffinity=0, mass=0.1)
+    for axis, vector in (("x", (1, 0, 0)), ("y", (0, 1, 0))):
+        body.add_joint(name=TILT[axis], type=mujoco.mjtJoint.mjJNT_HINGE, axis=list(vector))
+    return body
+
+
+def compile_with_drives(spec: mujoco.MjSpec, params: CarriageParams) -> mujoco.MjModel:
+    """Add the actuators, with the servo damping set from the moving mass for the asked damping ratio."""
+    mass = float(spec.compile().body(CARRIAGE).subtreemass[0])
+    stiffness = params.servo_stiffness_n_per_m
+    damping = 2.0 * params.servo_damping_ratio * math.sqrt(stiffness * mass)
+    for axis in ("x", "y"):
+        spec.add_actuator(name=SERVO[axis], target=axis, trntype=mujoco.mjtTrn.mjTRN_JOINT).set_to_position(
+            kp=stiffness
+        )
+        spec.add_actuator(name=FEED[axis], target=axis, trntype=mujoco.mjtTrn.mjTRN_JOINT).set_to_velocity(kv=damping)
+    spec.add_actuator(name=AXIAL_DAMPER, target="z", trntype=mujoco.mjtTrn.mjTRN_JOINT).set_to_velocity(
+        kv=params.axial_damping_n_s_per_m
+    )
+    spec.add_actuator(name=PRESS, target="z", trntype=mujoco.mjtTrn.mjTRN_JOINT).set_to_motor()
+    joints = {j.name for j in spec.joints}
+    if TILT["x"] in joints:
+        for axis in ("x", "y"):
+            actuator = spec.add_actuator(name=TILT_SERVO[axis], target=TILT[axis], trntype=mujoco.mjtTrn.mjTRN_JOINT)
+            actuator.set_to_position(kp=TILT_STIFFNESS_NM_PER_RAD, dampratio=1.0)
+    if SPIN in joints:
+        drive = spec.add_actuator(name=SPIN_DRIVE, target=SPIN, trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        drive.set_to_velocity(kv=SPIN_DAMPING_NMS_PER_RAD)
+        drive.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+        drive.forcerange = [-SPIN_TORQUE_LIMIT_NM, SPIN_TORQUE_LIMIT_NM]
+    return spec.compile()
+
+
+def tilt_angles(azimuth_deg: float, inclination_deg: float) -> tuple[float, float]:
+    """Wrist hinge angles (about x, about y) that lean the tool's top toward `azimuth_deg` (small angles)."""
+    a, i = math.radians(azimuth_deg), math.radians(inclination_deg)
+    return -i * math.sin(a), i * math.cos(a)
+
+
+def _uncompensated_weight_z(model: mujoco.MjModel) -> float:
+    """Axial force (N, up) the press motor adds so the robot holds height: the weight of what the carriage
+    carries without gravity compensation (a tool beyond a flexible joint); zero for a rigid, compensated tool."""
+    root = model.body(CARRIAGE).id
+    weight = 0.0
+    for body in range(model.nbody):
+        ancestor = body
+        while ancestor not in (0, root):
+            ancestor = model.body_parentid[ancestor]
+        if ancestor == root:
+            weight += model.body_mass[body] * (1.0 - model.body_gravcomp[body]) * -model.opt.gravity[2]
+    return weight
+
+
+# --------------------------------------------------------------------------- the primitives strategies drive
+
+
+class Carriage(Robot):
+    """The planar carriage's primitives, each advancing simulated time through the rig.
+
+    Core: `touch_down`, `ramp_press`, `press`, `measure`, `follow`, `move_to`, `comply`, `insert`, `retract`,
+    `hold_height`, `press_force`, `wrench`, `contact_point`, `commanded_xy`, `tip_z`, `axial_travel`, `time`,
+    `dt`, `facts`, `notes`. Feature `tilt` (a tilting wrist): `tilt_to`, `commanded_tilt`. Feature `spin` (a
+    rotating palm): `spin`. A strategy declares the features it uses (`Strategy.needs`).
+    """
+
+    name = "carriage"
+    Params = CarriageParams
+    optional_features = {"tilt": "a tilting wrist", "spin": "a rotating palm"}
+    params: CarriageParams
+
+    def __init__(self, rig: Rig, params: CarriageParams, sensors: dict[str, Sensor]) -> None:
+        super().__init__(rig, params, sensors)
+        sensor = sensors[params.wrench_sensor]
+        if not isinstance(sensor, WrenchSensor):
+            raise TypeError(f"the carriage reads a wrench sensor, and {params.wrench_sensor!r} is {sensor.name!r}")
+        self.sensor = sensor
+        self.model, self.data = rig.model, rig.data
+        self.facts = rig.facts
+        self.dt = rig.dt
+        m = self.model
+        self._qx, self._qy, self._qz = (m.joint(n).qposadr[0] for n in SLIDES)
+        self._servo = (m.actuator(SERVO["x"]).id, m.actuator(SERVO["y"]).id)
+        self._feed = (m.actuator(FEED["x"]).id, m.actuator(FEED["y"]).id)
+        self._press = m.actuator(PRESS).id
+        names = {m.actuator(i).name for i in range(m.nu)}
+        has_tilt = TILT_SERVO["x"] in names
+        self._tilt = tuple(m.actuator(TILT_SERVO[a]).id for a in "xy") if has_tilt else None
+        self._tilt_q = tuple(m.joint(TILT[a]).qposadr[0] for a in "xy") if has_tilt else None
+        self._spin = m.actuator(SPIN_DRIVE).id if SPIN_DRIVE in names else None
+        self._tip = m.site("tip").id
+        self._hold_z = _uncompensated_weight_z(m)
+        self.contact_z: float | None = None
+        self._z_hold: float | None = None  # carriage height held by position control, or None (force control)
+        self._z_hold_effort = 0.0  # the press effort when the hold began: the servo's feed-forward
+        rig.add_control(self._hold_height_law)
+        rig.add_trace(("cmd_x_m", "cmd_y_m", "x_m", "y_m", "z_m", "spin_rad_s"), self._trace_values)
+
+    @classmethod
+    def required_sensors(cls, params: CarriageParams) -> dict[str, str]:
+        return {params.wrench_sensor: WrenchSensor.name}
+
+    # ------------------------------------------------------------------ set-up
+
+    def place(self, initial_error: dict[str, float]) -> None:
+        """Place the peg tip at the sampled offset, approach_gap above the surface, tilted if asked; tare."""
+        self.start(
+            x_m=initial_error["x_mm"] * MM,
+            y_m=initial_error["y_mm"] * MM,
+            tilt_azimuth_deg=initial_error.get("tilt_azimuth_deg", 0.0),
+            tilt_deg=initial_error.get("tilt_deg", 0.0),
+        )
+
+    def start(self, *, x_m: float, y_m: float, tilt_azimuth_deg: float = 0.0, tilt_deg: float = 0.0) -> None:
+        """Place the peg tip at (x, y), approach_gap above the surface, tilted if asked; tare; start the clock.
+
+        A tilt leans the peg's top toward `tilt_azimuth_deg` by `tilt_deg`, about the tip (a cone with its apex
+        at the peg's base); it needs a scene with a wrist. A tool that hangs off a soft joint sags under its
+        weight (sideways when horizontal or tilted); the mount is then moved so the settled tip is at (x, y),
+        as a robot taught the hole with that tool in hand would be: the offset is the peg's, not the mount's.
+        """
+        rig, d = self.rig, self.data
+        d.qpos[[self._qx, self._qy, self._qz]] = (
+            x_m,
+            y_m,
+            self.facts.surface_z_m + self.params.approach_gap_mm * MM,
+        )
+        self._set_xy(x_m, y_m)
+        if tilt_deg:
+            angles = tilt_angles(tilt_azimuth_deg, tilt_deg)
+            d.ctrl[list(self._require_tilt())] = angles
+            d.qpos[list(self._tilt_q)] = angles
+        self._set_press(0.0)
+        mujoco.mj_forward(self.model, d)
+        rig.settle()
+        sag = np.array([x_m, y_m]) - self.true_offset()
+        if np.hypot(*sag) > _TAUGHT_TOLERANCE_M:  # a soft tool hangs off its mount: teach where the peg is
+            for _ in range(_MAX_SETTLE_PERIODS):  # the joint's slowest mode takes about a second
+                before = self.true_offset()
+                rig.settle()
+                if np.hypot(*(np.subtract(self.true_offset(), before))) < _TAUGHT_TOLERANCE_M:
+                    break
+            d.qpos[[self._qx, self._qy]] += np.array([x_m, y_m]) - self.true_offset()
+            self._set_xy(*d.qpos[[self._qx, self._qy]])
+            rig.settle()
+        rig.tare()
+        rig.arm()
+
+    # ------------------------------------------------------------------ state the robot knows
+
+    @property
+    def time(self) -> float:
+        """Simulated seconds since the strategy started."""
+        return self.rig.time
+
+    def commanded_xy(self) -> np.ndarray:
+        """Where the robot commands the peg tip in the plane (metres)."""
+        return self.data.ctrl[list(self._servo)].copy()
+
+    def tip_z(self) -> float:
+        """Height of the peg tip (the centre of its end face) in the world."""
+        return self.rig.tip_z()
+
+    def axial_travel(self) -> float:
+        """How far (m) the tip has moved along the insertion axis since contact was made."""
+        reference = self.facts.surface_z_m if self.contact_z is None else self.contact_z
+        return reference - self.tip_z()
+
+    def wrench(self) -> np.ndarray:
+        """The latest tared, filtered wrist reading (F in N, M in N·m about the sensor)."""
+        return self.sensor.reading.copy()
+
+    def contact_point(self) -> tuple[float, float]:
+        """Contact centroid on the tip plane from the current reading (see sensors.wrench.contact_point)."""
+        return contact_point(self.sensor.reading, lever_m=self.facts.sensor_height_m)
+
+    def true_offset(self) -> tuple[float, float]:
+        """Ground truth: the tip's true offset from the hole axis (m). For a strategy's records beside its own
+        estimate (as the position vector's true domain), never to steer by."""
+        return self.rig.true_offset()
+
+    # ------------------------------------------------------------------ primitives
+
+    def touch_down(self, force_n: float) -> bool:
+        """Approach at the touch force until contact, then ramp to `force_n`; False if the peg fell in."""
+        touch = self.params.touch_force_n
+        self._set_press(touch)
+        speed = touch / self.params.axial_damping_n_s_per_m
+        travel = self.params.approach_gap_mm * MM + _FREE_FALL_MARGIN_M
+        steps = math.ceil(3 * travel / speed / self.dt)
+        fell_below = self.facts.surface_z_m - _FREE_FALL_MARGIN_M
+        sensor = self.sensor
+        touched = self._run(steps, until=lambda: sensor.reading[2] >= 0.5 * touch or self.tip_z() < fell_below)
+        if not touched or self.tip_z() < fell_below:
+            return False
+        self.contact_z = self.tip_z()
+        self.ramp_press(force_n)
+        return True
+
+    def ramp_press(self, force_n: float) -> None:
+        """Ramp the axial press linearly from its present value to `force_n` over the robot's ramp time."""
+        start = self.press_force()
+        steps = max(1, math.ceil(self.params.press_ramp_s / self.dt))
+        self._run(steps, force=np.linspace(start, force_n, steps + 1)[1:])
+
+    def press(self, force_n: float, duration_s: float, until: Callable[[], bool] | None = None) -> bool:
+        """Hold the plane position and press with `force_n` for `duration_s`; True if `until` fired."""
+        self._set_press(force_n)
+        return self._run(math.ceil(duration_s / self.dt), until=until)
+
+    def measure(self, window_s: float) -> np.ndarray:
+        """Mean of the wrist readings over the next `window_s` (the press and position held)."""
+        readings = []
+        for _ in range(max(1, round(window_s / self.sensor.period_s))):
+            self._run(self.sensor.every)
+            readings.append(self.sensor.reading)
+        return np.mean(readings, axis=0)
+
+    def follow(self, path_m: np.ndarray, velocity_m_s: np.ndarray, until: Callable[[], bool] | None = None) -> bool:
+        """Servo the tip along `path_m` (N, 2), one point per physics step, with velocity feed-forward.
+
+        Stops early, holding the reached point, when `until()` becomes true; returns whether it did.
+        """
+        return self._run(len(path_m), path=path_m, velocity=velocity_m_s, until=until)
+
+    def move_to(self, xy_m: np.ndarray, speed_m_s: float, until: Callable[[], bool] | None = None) -> bool:
+        """Straight line to `xy_m` at constant speed (then stop), under the present press."""
+        start = self.commanded_xy()
+        delta = np.asarray(xy_m, dtype=float) - start
+        steps = max(1, math.ceil(float(np.hypot(*delta)) / speed_m_s / self.dt))
+        s = np.arange(1, steps + 1)[:, None] / steps
+        velocity = np.repeat((delta / (steps * self.dt))[None, :], steps, axis=0)
+        velocity[-1] = 0.0
+        return self.follow(start + s * delta, velocity, until=until)
+
+    def comply(self) -> None:
+        """Re-centre the plane servo on where the peg actually is, so a caught peg is not dragged on."""
+        self._set_xy(self.data.qpos[self._qx], self.data.qpos[self._qy])
+
+    def spin(self, speed_rad_s: float, duration_s: float, until: Callable[[], bool] | None = None) -> bool:
+        """Turn the palm (and peg) about the peg axis at `speed_rad_s` (positive: counterclockwise seen from
+        above) for `duration_s`, then stop; True if `until` fired first. Feature `spin`."""
+        if self._spin is None:
+            raise RuntimeError(f"this scene has no rotating palm (no '{SPIN}' joint)")
+        steps = math.ceil(duration_s / self.dt)
+        ramp = min(steps, max(1, math.ceil(self.params.spin_ramp_s / self.dt)))
+        try:
+            for k in range(1, ramp + 1):  # a servo accelerates; a step in speed would kick the soft joint
+                self.data.ctrl[self._spin] = speed_rad_s * k / ramp
+                if self._run(1, until=until):
+                    return True
+            return self._run(steps - ramp, until=until)
+        finally:
+            self.data.ctrl[self._spin] = 0.0
+
+    def commanded_tilt(self) -> np.ndarray:
+        """The wrist's commanded tilt vector (rad): inclination times the unit vector of its azimuth. Feature
+        `tilt`."""
+        tx, ty = self.data.ctrl[list(self._require_tilt())]
+        return np.array([ty, -tx])
+
+    def tilt_to(self, tilt_vector_rad: np.ndarray, duration_s: float) -> None:
+        """Move the wrist linearly to a tilt vector (see commanded_tilt) over `duration_s`. Feature `tilt`."""
+        actuators = self._require_tilt()
+        start = self.commanded_tilt()
+        steps = max(1, math.ceil(duration_s / self.dt))
+        ctrl = self.data.ctrl
+        for k in range(1, steps + 1):
+            vx, vy = start + (np.asarray(tilt_vector_rad) - start) * k / steps
+            ctrl[actuators[0]], ctrl[actuators[1]] = -vy, vx
+            self._run(1)
+
+    def retract(self, distance_m: float, force_n: float, timeout_s: float) -> bool:
+        """Pull the tool back along the insertion axis until the tip is `distance_m` above where it touched."""
+        reference = self.facts.surface_z_m if self.contact_z is None else self.contact_z
+        self._set_press(-force_n)
+        done = self._run(math.ceil(timeout_s / self.dt), until=lambda: self.tip_z() >= reference + distance_m)
+        self._set_press(0.0)
+        self.contact_z = None
+        return done
+
+    def insert(self, force_n: float, timeout_s: float) -> bool:
+        """Press down with `force_n`, complying in the plane, until the tip is at the insertion depth."""
+        self.comply()
+        self._set_press(force_n)
+        target = self.facts.surface_z_m - self.facts.insertion_depth_m
+        return self._run(math.ceil(timeout_s / self.dt), until=lambda: self.tip_z() <= target)
+
+    def hold_height(self) -> None:
+        """Hold the carriage at its present height (position control) until the next press command.
+
+        A robot that pressed to a force and then stops keeps what the flexible joint stored: if the peg slips
+        in, the joint extends and the axial reading falls toward its free value (paper 001, III-A, Fig. 10).
+        """
+        self._z_hold = float(self.data.qpos[self._qz])
+        self._z_hold_effort = float(self.data.ctrl[self._press])
+
+    def press_force(self) -> float:
+        """The axial force (N, toward the surface) the robot is commanding beyond holding the tool's weight."""
+        return self._hold_z - float(self.data.ctrl[self._press])
+
+    # ------------------------------------------------------------------ stepping
+
+    def _require_tilt(self) -> tuple[int, int]:
+        if self._tilt is None:
+            raise RuntimeError("this scene has no wrist to tilt (no 'tilt_x'/'tilt_y' joints)")
+        return self._tilt
+
+    def _set_press(self, force_n: float) -> None:
+        self._z_hold = None
+        self.data.ctrl[self._press] = self._hold_z - force_n
+
+    def _set_xy(self, x_m: float, y_m: float) -> None:
+        ctrl = self.data.ctrl
+        ctrl[self._servo[0]], ctrl[self._servo[1]] = x_m, y_m
+        ctrl[self._feed[0]] = ctrl[self._feed[1]] = 0.0
+
+    def _hold_height_law(self) -> None:
+        """Control hook: while holding, a stiff height servo with the press effort as feed-forward."""
+        if self._z_hold is not None:
+            d = self.data
+            d.ctrl[self._press] = self._z_hold_effort + _HOLD_STIFFNESS_N_PER_M * (self._z_hold - d.qpos[self._qz])
+
+    def _trace_values(self) -> list[float]:
+        d = self.data
+        spin = 0.0 if self._spin is None else d.ctrl[self._spin]
+        return [*d.ctrl[list(self._servo)], *d.site_xpos[self._tip], spin]
+
+    def _run(
+        self,
+        steps: int,
+        *,
+        path: np.ndarray | None = None,
+        velocity: np.ndarray | None = None,
+        force: np.ndarray | None = None,
+        until: Callable[[], bool] | None = None,
+    ) -> bool:
+        ctrl = self.data.ctrl
+        sx, sy = self._servo
+        fx, fy = self._feed
+        press = self._press
+        step = self.rig.step
+        try:
+            for k in range(steps):
+                if path is not None:
+                    ctrl[sx], ctrl[sy] = path[k]
+                    ctrl[fx], ctrl[fy] = velocity[k]
+                if force is not None:
+                    ctrl[press] = self._hold_z - force[k]
+                step()
+                if until is not None and until():
+                    return True
+            return False
+        finally:
+            if path is not None:  # hold the reached point: no feed-forward left running
+                ctrl[fx] = ctrl[fy] = 0.0

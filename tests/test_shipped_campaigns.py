@@ -1,0 +1,129 @@
+"""Every shipped campaign end to end: its first 4 trials through the CLI (2 workers) give the very rows recorded
+before issue 8's restructure (tests/data/golden_rows.json), and each paper's tables and figures are in its report.
+
+One run per campaign, shared by the tests below (about 2.5 min on 2 cores in all, most of it CaR and the
+spiral on CaR's scene).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from pih.cli import app
+from pih.rows import differing_fields, row_key
+from tests.conftest import REPO
+
+GOLDEN = json.loads((REPO / "tests" / "data" / "golden_rows.json").read_text())
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def shipped_run(tiny_models, tmp_path_factory):
+    """`shipped_run(name)`: the run directory of the campaign's first 4 trials, run once per module."""
+    runs: dict[str, Path] = {}
+    _, _, models = tiny_models
+
+    def run(name: str) -> Path:
+        if name not in runs:
+            folder = tmp_path_factory.mktemp(name)
+            path = REPO / "campaigns" / f"{name}.yaml"
+            if name == "huang_circular":  # the session's tiny classifiers, as the golden rows were recorded
+                campaign = yaml.safe_load(path.read_text())
+                for i, method in enumerate(("ga", "pso", "grid")):
+                    campaign["strategies"][i] = {"from": campaign["strategies"][i],
+                                                 "params": {"classifier": str(models[method].path)}}  # fmt: skip
+                path = folder / "huang_circular.yaml"
+                path.write_text(yaml.safe_dump(campaign, sort_keys=False, allow_unicode=True))
+            out = folder / "run"
+            result = CliRunner().invoke(
+                app, ["run", "campaign", str(path), "--trials", "4", "--out", str(out), "--jobs", "2"]
+            )
+            assert result.exit_code == 0, result.output
+            runs[name] = out
+        return runs[name]
+
+    return run
+
+
+def rows_of(run: Path) -> list[dict]:
+    rows = [json.loads(line) for line in (run / "trials.jsonl").read_text().splitlines()]
+    return sorted(rows, key=row_key)
+
+
+@pytest.mark.parametrize("name", sorted(GOLDEN))
+def test_rows_equal_the_golden_rows(shipped_run, name: str) -> None:
+    rows = rows_of(shipped_run(name))
+    golden = GOLDEN[name]
+    assert [row_key(r) for r in rows] == [row_key(g) for g in golden]
+    differences = {row_key(r): differing_fields(g, r) for g, r in zip(golden, rows, strict=True)}
+    assert {k: v for k, v in differences.items() if v} == {}
+    assert all(r["status"] in ("ok", "invalid") for r in rows)
+
+
+def test_car_vertical_writes_table_ii_and_figures_14_15_9(shipped_run) -> None:
+    run = shipped_run("car_vertical")
+    report = (run / "report.md").read_text()
+    assert "### Table II: CaR" in report
+    for row in ("| within 2 mm |", "| within 4 mm |", "| all | 4 |", "| after second correction | 4 |"):
+        assert row in report
+    assert "| 100.0 % | " in report and "| 7.89 |" in report  # the paper's row printed beside
+    assert "this run: 4 trials (the campaign file asks for 200; --trials 4) × 1 arms" in report
+    names = {p.name for p in run.glob("*.png")}
+    assert {"fig14-start-CaR.png", "fig15-outcome-CaR.png", "fig9-path-trial-0-CaR.png"} <= names
+    rows = pd.read_json(run / "trials.jsonl", lines=True)
+    assert rows["status"].eq("ok").all() and (rows["max_penetration_mm"] < 0.01).all()
+
+
+def test_car_contact_estimation_writes_table_i(shipped_run) -> None:
+    run = shipped_run("car_contact_estimation")
+    report = (run / "report.md").read_text()
+    assert "### Table I: contact-direction estimate" in report
+    for label, paper in (("16 mm, 20 N, 5°", "11.10 | 6.50"), ("16 mm, 10 N, 5°", "18.90"),
+                         ("40 mm, 20 N, 5°", "8.70"), ("16 mm, 20 N, 10°", "6.49")):  # fmt: skip
+        assert f"| estimate [{label}] | 4 of 4 |" in report and paper in report
+    summary = pd.read_csv(run / "summary.csv")
+    assert summary["success_rate"].isna().all()  # a measurement: no success rate to show
+
+
+@pytest.mark.parametrize(
+    ("name", "labels"),
+    [
+        ("car_horizontal", ["CaR"]),
+        ("car_correction_angle", ["CaR [2°]", "CaR [3°]", "CaR [4°]", "CaR [5°]"]),
+        ("car_friction", ["CaR [μ 0.2]", "CaR [μ 0.3]", "CaR [μ 0.5]", "CaR [μ 0.8]", "CaR [μ 0.5 5 N]"]),
+        ("car_spiral_baseline", ["CaR", "Archimedes spiral"]),
+        ("quickstart", ["Archimedes spiral", "spiral, 0.09 mm pitch"]),
+        ("spiral_60mm", ["Archimedes spiral"]),
+    ],
+)
+def test_summary_has_every_arm_in_campaign_order(shipped_run, name: str, labels: list[str]) -> None:
+    run = shipped_run(name)
+    summary = pd.read_csv(run / "summary.csv")
+    assert summary["strategy"].tolist() == labels
+    assert summary["trials"].eq(4).all() and summary["errors"].eq(0).all()
+    report = (run / "report.md").read_text()
+    assert all(f"### Table II: {label}" in report for label in labels if label.startswith("CaR"))
+
+
+def test_huang_circular_table_2_and_figures(shipped_run) -> None:
+    run = shipped_run("huang_circular")
+    summary = pd.read_csv(run / "summary.csv")
+    assert list(summary["strategy"]) == [
+        "Position vector (GA-SVM)", "Position vector (PSO-SVM)", "Position vector (GS-SVM)", "Archimedes spiral",
+    ]  # fmt: skip
+    assert summary["accuracy"][:3].between(0, 1).all() and pd.isna(summary["accuracy"][3])
+    assert summary["paper_accuracy"].tolist()[:3] == [0.9, 0.8667, 0.7334]
+    report = (run / "report.md").read_text()
+    assert "| strategy | trials | accuracy | paper accuracy | success (95 % CI)" in report
+    assert (run / "final_offset.png").stat().st_size > 10_000
+    traces = sorted(p.name for p in (run / "traces").glob("*.csv"))
+    assert len(traces) == 4 and traces[0].startswith("trial-0-")
+    for trace in traces:
+        assert (run / trace.replace(".csv", ".png")).is_file()
+        assert f"({trace.replace('.csv', '.png')})" in report
