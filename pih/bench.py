@@ -27,12 +27,13 @@ class RecordingRig(Rig):
         super().__init__(*args, **kwargs)
         self.initial_qpos: np.ndarray | None = None
         self.controls: list[np.ndarray] = []
+        self._mj_step = self._recorded_step
 
-    def _advance(self) -> None:
+    def _recorded_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         if self.initial_qpos is None:  # the state the trial's first step starts from
-            self.initial_qpos = self.data.qpos.copy()
-        self.controls.append(self.data.ctrl.copy())
-        super()._advance()
+            self.initial_qpos = data.qpos.copy()
+        self.controls.append(data.ctrl.copy())
+        mujoco.mj_step(model, data)
 
 
 @dataclass

@@ -58,22 +58,16 @@ def load_spec(
 ) -> SpecModel:
     """Any spec with a `scenario:` (a campaign, a training set-up), fragments expanded and plugins checked."""
     path = Path(path)
-    project = find_project(path.parent, configs=configs, models=models)
-    doc = load_document(path, project, **overrides)
-    checker = _Checker(doc, project, warnings)
-    checker.names()
-    return checker.resolve(validate(doc, model))
+    project = project_of(path, configs=configs, models=models)
+    return _Checker(load_document(path, project, **overrides), project, warnings).check(model)
 
 
 def campaign_from_manifest(manifest: dict[str, Any], *, source: str) -> CampaignSpec:
     """The resolved campaign a manifest recorded, checked again against the installed plugins."""
     paths = manifest.get("paths") or {}
-    doc = document_from_dict(manifest["campaign"], source=source)
-    project = find_project(
-        None, configs=Path(paths["configs"]) if paths.get("configs") and Path(paths["configs"]).is_dir() else None,
-        models=Path(paths["models"]) if paths.get("models") else None,
-    )  # fmt: skip
-    return _Checker(doc, project, None).resolve(validate(doc, CampaignSpec))
+    configs, models = (Path(paths[k]) if paths.get(k) else None for k in ("configs", "models"))
+    project = find_project(None, configs=configs if configs and configs.is_dir() else None, models=models)
+    return _Checker(document_from_dict(manifest["campaign"], source=source), project, None).check(CampaignSpec)
 
 
 def project_of(path: Path, *, configs: Path | None = None, models: Path | None = None) -> Project:
@@ -109,14 +103,19 @@ class _Checker:
         self.project = project
         self.warnings = warnings
 
+    def check(self, model: type[SpecModel]) -> SpecModel:
+        """The document as `model`: plugin names first, then its shape, then what the plugins know."""
+        self.names()
+        return self.resolve(validate(self.doc, model))
+
     def resolve(self, spec: SpecModel) -> SpecModel:
         scenario = self.scenario(spec.scenario, ("scenario",))  # type: ignore[attr-defined]
         if not isinstance(spec, CampaignSpec):
             return spec.model_copy(update={"scenario": scenario})
         self.initial_error(scenario, spec.initial_error, ("initial_error",))
         strategies = [self.strategy(s, ("strategies", i)) for i, s in enumerate(spec.strategies)]
-        variants = [v.model_copy(update={"params": self._resolve_variant_models(v.params, strategies)})
-                    for v in spec.variants]  # fmt: skip
+        model_files = set().union(*(_model_fields(STRATEGIES.get(s.name).Params) for s in strategies))
+        variants = [v.model_copy(update={"params": self._resolve_models(v.params, model_files)}) for v in spec.variants]
         resolved = spec.model_copy(update={"scenario": scenario, "strategies": strategies, "variants": variants})
         for i, strategy in enumerate(strategies):
             self.runnable(strategy, scenario, ("strategies", i))
@@ -193,7 +192,7 @@ class _Checker:
     def strategy(self, strategy: StrategySpec, at: tuple[Any, ...]) -> StrategySpec:
         cls = self._plugin(STRATEGIES, strategy.name, (*at, "name"))
         params = self.params(cls.Params, strategy.params, (*at, "params"))
-        return strategy.model_copy(update={"params": self._resolve_models(cls.Params, params)})
+        return strategy.model_copy(update={"params": self._resolve_models(params, _model_fields(cls.Params))})
 
     def runnable(self, strategy: StrategySpec, scenario: ScenarioSpec, at: tuple[Any, ...]) -> None:
         """The strategy drives the scenario's robot kind, and the scene gives it every primitive it needs."""
@@ -269,14 +268,8 @@ class _Checker:
         except InputError as exc:
             raise InputError(f"{self.doc.locate(at)}: {key_path(at)}: {exc}") from None
 
-    def _resolve_models(self, model: type[BaseModel], params: dict[str, Any]) -> dict[str, Any]:
-        """Model-file params named relative to the models folder, as absolute paths."""
-        fields = _model_fields(model)
-        return {k: str(self.project.model_path(v)) if k in fields and isinstance(v, str) else v
-                for k, v in params.items()}  # fmt: skip
-
-    def _resolve_variant_models(self, params: dict[str, Any], strategies: list[StrategySpec]) -> dict[str, Any]:
-        fields = set().union(*(_model_fields(STRATEGIES.get(s.name).Params) for s in strategies))
+    def _resolve_models(self, params: dict[str, Any], fields: set[str]) -> dict[str, Any]:
+        """Model-file params (`fields`) named relative to the models folder, as absolute paths."""
         return {k: str(self.project.model_path(v)) if k in fields and isinstance(v, str) else v
                 for k, v in params.items()}  # fmt: skip
 

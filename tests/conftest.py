@@ -76,8 +76,14 @@ def tiny_models(tmp_path_factory: pytest.TempPathFactory):
     path = folder / "tiny.yaml"
     path.write_text(yaml.safe_dump(TINY_TRAINING))
     spec = load_spec(path, TrainingSpec)
-    dataset, models = train_models(spec, out=folder, jobs=2, source=str(path))
+    progress: list[tuple[str, int, int]] = []
+    dataset, models = train_models(spec, out=folder, jobs=2, source=str(path),
+                                   progress=lambda *event: progress.append(event))  # fmt: skip
+    TRAINING_PROGRESS[:] = progress
     return spec, dataset, {m.result.method: m for m in models}
+
+
+TRAINING_PROGRESS: list[tuple[str, int, int]] = []  # what the tiny training reported, for its test
 
 
 def open_carriage(scenario, *, budget_s: float = 10.0, seed: int = 0, label: str = "test"):
@@ -95,3 +101,11 @@ def without_noise(scenario):
     from pih.config import SensorSpec
 
     return scenario.model_copy(update={"sensors": {"wrist": SensorSpec(kind=wrist.kind, **quiet)}})
+
+
+def interruptible() -> None:
+    """`preexec_fn` for a subprocess a test will Ctrl-C: SIGINT back to its default, which a background job
+    (a CI step started with `&`, `nohup`) would otherwise inherit as ignored."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)

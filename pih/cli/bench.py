@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from pih.cli.common import ConfigsOption, exit_codes
+from pih.cli.common import ConfigsOption, ModelsOption, exit_codes
 
 
 @exit_codes
@@ -18,6 +18,7 @@ def bench(
     trials: Annotated[int, typer.Option(min=1, metavar="INTEGER", help="Trials to time.")] = 12,
     jobs: Annotated[int, typer.Option(min=2, metavar="INTEGER", help="Workers for the parallel comparison.")] = 2,
     configs: ConfigsOption = None,
+    models: ModelsOption = None,
 ) -> None:
     """Measure speed: real-time factor, overhead over raw mj_step, and --jobs scaling.
 
@@ -27,6 +28,6 @@ def bench(
     from pih.config.project import find_campaign
     from pih.load import load_campaign
 
-    spec = load_campaign(find_campaign(path, configs=configs), trials=trials, configs=configs)
+    spec = load_campaign(find_campaign(path, configs=configs), trials=trials, configs=configs, models=models)
     for line in bench_campaign(spec, jobs=jobs):
         typer.echo(line)

@@ -1,1 +1,1 @@
-"""Aggregation of trial rows into summary.csv and report.md; knows nothing about MuJoCo."""
+"""Reports from trial rows and the manifest: summary.csv, report.md, figures, paper sections; no MuJoCo."""

@@ -27,16 +27,19 @@ def final_offset_figure(view: RunView, target: Path) -> Path | None:
         return None
     fig = Figure(figsize=(7, 3.8), layout="constrained")
     ax = fig.add_subplot()
+    offsets = frame["final_offset_mm"].astype(float).clip(lower=OFFSET_FLOOR_MM)
     for label in view.labels():
         group = view.group(label)
         ok = group["success"].astype(bool)
-        offset = group["final_offset_mm"].astype(float).clip(lower=OFFSET_FLOOR_MM)
-        ax.plot(group["trial"], offset, "o", ms=4, label=label)
-        ax.plot(group.loc[~ok, "trial"], offset[~ok], "kx", ms=7)
-    ax.plot([], [], "kx", ms=7, label="failed")
-    for clearance in sorted({c for a in view.arms if (c := a.fact_mm("radial_clearance")) is not None}):
+        ax.plot(group["trial"], offsets[group.index], "o", ms=4, label=label)
+        ax.plot(group.loc[~ok, "trial"], offsets[group.index][~ok], "kx", ms=7)
+    if not frame["success"].astype(bool).all():
+        ax.plot([], [], "kx", ms=7, label="failed")
+    clearances = sorted({c for a in view.arms if (c := a.fact_mm("radial_clearance")) is not None})
+    for clearance in clearances:
         ax.axhline(clearance, color="k", ls="--", lw=0.8, label=f"radial clearance {clearance:g} mm")
     ax.set_yscale("log")
+    ax.set_ylim(min([offsets.min(), *clearances]) / 2, max([offsets.max(), *clearances]) * 2)
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set(xlabel="trial", ylabel="final offset from hole axis (mm, log)",
            title=f"{view.campaign['name']}: final offset of the peg from the hole axis, per trial")  # fmt: skip

@@ -1,1 +1,1 @@
-"""MuJoCo side of pih: physics presets, scene builders (MjSpec), the robot rig and its wrist sensor."""
+"""MuJoCo side of pih: physics presets, the robot-agnostic rig, robots, sensors and scene builders (MjSpec)."""

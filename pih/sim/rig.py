@@ -81,8 +81,10 @@ class Rig:
         self.trace = Trace() if trace else None
         self._trace_sources: list[TraceSource] = []
         self._schedule = [(s.every, s) for s in sensors.values()]
+        self._check_every = math.gcd(*(s.every for s in sensors.values())) or 1  # steps between state checks
         self._clock = next(iter(sensors.values()), None)  # trace rows follow the first sensor's samples
         self._controls: list[Callable[[], None]] = []
+        self._mj_step = mujoco.mj_step  # an instrumented rig (pih bench) wraps it
         self._diverged = self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC]
         self._tip = self.model.site("tip").id
         self._pen_fraction = validity.max_penetration_fraction
@@ -100,8 +102,13 @@ class Rig:
     # ------------------------------------------------------------------ set-up
 
     def add_control(self, hook: Callable[[], None]) -> None:
-        """Run `hook` before every physics step (a robot's control law, e.g. a held axis)."""
-        self._controls.append(hook)
+        """Run `hook` before every physics step (a robot's control law, e.g. a held axis) until removed."""
+        if hook not in self._controls:
+            self._controls.append(hook)
+
+    def remove_control(self, hook: Callable[[], None]) -> None:
+        if hook in self._controls:
+            self._controls.remove(hook)
 
     def add_trace(self, columns: Sequence[str], values: TraceSource) -> None:
         """Add columns to the trace, filled by `values()` at each trace row."""
@@ -153,7 +160,7 @@ class Rig:
         d = self.data
         for control in self._controls:
             control()
-        self._advance()
+        self._mj_step(self.model, d)
         self._steps += 1
         if d.ncon:
             contact = d.contact
@@ -165,18 +172,17 @@ class Rig:
                         f"penetration {penetration * 1e6:.1f} µm exceeds {self._pen_fraction:g} "
                         f"of the radial clearance ({self._pen_limit * 1e6:.1f} µm) at t={self.time:.3f} s"
                     )
-        for every, _ in self._schedule:
-            if self._steps % every == 0:
-                self._sample()
-                break
+        if self._steps % self._check_every == 0:
+            self._sample()
         if d.time > self._deadline:
             raise BudgetExceeded(f"time budget of {self.limits.time_budget_s:g} s used up")
 
-    def _advance(self) -> None:
-        mujoco.mj_step(self.model, self.data)
-
     def _sample(self) -> None:
-        """The sensors due at this step read the state, once it is checked finite; then load checks and trace."""
+        """Check the state finite; the sensors due at this step read it; then the load checks and the trace.
+
+        The state is checked whenever a sensor may sample (every step when there is none), so no non-finite
+        reading ever reaches a strategy.
+        """
         d = self.data
         if self._diverged.number or not np.isfinite(d.qpos).all():
             self.finite = False

@@ -15,7 +15,7 @@ import pytest
 from typer.testing import CliRunner
 
 from pih.cli import app
-from tests.conftest import REPO, small_campaign
+from tests.conftest import REPO, interruptible, small_campaign
 
 runner = CliRunner()
 
@@ -188,7 +188,8 @@ def test_ctrl_c_during_start_up_is_a_clean_exit(write_campaign, tmp_path: Path) 
     for delay in (0.05, 0.6):
         out = str(tmp_path / f"run-{delay}")
         process = subprocess.Popen([sys.executable, "-m", "pih", "run", "campaign", campaign, "--out", out],
-                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                   preexec_fn=interruptible)  # fmt: skip
         time.sleep(delay)
         process.send_signal(signal.SIGINT)
         _, stderr = process.communicate(timeout=60)

@@ -83,3 +83,37 @@ def test_searches_are_deterministic(tiny_models) -> None:
         pso = pso_search(fitness, PSOSearch(population=4, iterations=2, patience=2), seed=4)
         runs.append((ga.C, ga.gamma, ga.cv_accuracy, pso.C, pso.gamma, pso.cv_accuracy))
     assert runs[0] == runs[1]
+
+
+def test_training_reports_its_progress(tiny_models) -> None:
+    from tests.conftest import TRAINING_PROGRESS
+
+    spec, dataset, _ = tiny_models
+    samples = [(done, total) for stage, done, total in TRAINING_PROGRESS if stage == "samples"]
+    assert samples[-1] == (len(dataset), len(dataset)) and len(samples) == len(dataset)
+    assert {stage for stage, _, _ in TRAINING_PROGRESS} == {"samples", "ga", "pso", "grid"}
+    ga = [done for stage, done, _ in TRAINING_PROGRESS if stage == "ga"]
+    assert ga == sorted(ga) and 1 <= ga[-1] <= spec.searches.ga.generations
+
+
+def test_pih_train_through_the_cli(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The command end to end on a minute training set: models in the models folder, progress on stderr."""
+    import yaml
+    from typer.testing import CliRunner
+
+    from pih.cli import app
+    from tests.conftest import TINY_TRAINING
+
+    config = {**TINY_TRAINING, "out": "minute", "dataset": {"samples_per_class": 4, "train_per_class": 3},
+              "searches": {"ga": {"population": 4, "generations": 1, "bits": 4, "patience": 1},
+                           "pso": {"population": 4, "iterations": 1, "patience": 1},
+                           "grid": {"C": [10.0], "gamma": [10.0]}}}  # fmt: skip
+    path = tmp_path / "minute.yaml"
+    path.write_text(yaml.safe_dump(config))
+    result = CliRunner().invoke(app, ["train", str(path), "--models", str(tmp_path / "models"), "--jobs", "2"])
+    assert result.exit_code == 0, result.output
+    assert result.stdout.strip().splitlines()[-1] == str(tmp_path / "models" / "minute")
+    assert {p.name for p in (tmp_path / "models" / "minute").glob("*.joblib")} == {
+        "ga_svm.joblib", "pso_svm.joblib", "grid_svm.joblib"
+    }  # fmt: skip
+    assert "F/T samples" in result.stderr and "100/100" in result.stderr and "GA generations" in result.stderr

@@ -17,7 +17,7 @@ from pih.load import load_campaign
 from pih.rows import differing_fields
 from pih.run.runner import CampaignInterrupted, run_campaign
 from pih.store import RunDirectory
-from tests.conftest import small_campaign
+from tests.conftest import interruptible, small_campaign
 
 
 def comparable(rows: list[dict]) -> list[dict]:
@@ -148,7 +148,9 @@ def test_ctrl_c_on_a_parallel_run_says_how_to_resume(serial_rows, write_campaign
     campaign = write_campaign(small_campaign())
     out = tmp_path / "run"
     command = [sys.executable, "-m", "pih", "run", "campaign", str(campaign), "--out", str(out), "--jobs", "2"]
-    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    process = subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=interruptible
+    )
     trials = out / "trials.jsonl"
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline and not (trials.exists() and trials.read_text().count("\n") >= 1):

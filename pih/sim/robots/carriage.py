@@ -175,7 +175,6 @@ class Carriage(Robot):
         self.contact_z: float | None = None
         self._z_hold: float | None = None  # carriage height held by position control, or None (force control)
         self._z_hold_effort = 0.0  # the press effort when the hold began: the servo's feed-forward
-        rig.add_control(self._hold_height_law)
         rig.add_trace(("cmd_x_m", "cmd_y_m", "x_m", "y_m", "z_m", "spin_rad_s"), self._trace_values)
 
     @classmethod
@@ -376,6 +375,7 @@ class Carriage(Robot):
         """
         self._z_hold = float(self.data.qpos[self._qz])
         self._z_hold_effort = float(self.data.ctrl[self._press])
+        self.rig.add_control(self._hold_height_law)
 
     def press_force(self) -> float:
         """The axial force (N, toward the surface) the robot is commanding beyond holding the tool's weight."""
@@ -389,7 +389,9 @@ class Carriage(Robot):
         return self._tilt
 
     def _set_press(self, force_n: float) -> None:
-        self._z_hold = None
+        if self._z_hold is not None:
+            self._z_hold = None
+            self.rig.remove_control(self._hold_height_law)
         self.data.ctrl[self._press] = self._hold_z - force_n
 
     def _set_xy(self, x_m: float, y_m: float) -> None:
@@ -398,10 +400,9 @@ class Carriage(Robot):
         ctrl[self._feed[0]] = ctrl[self._feed[1]] = 0.0
 
     def _hold_height_law(self) -> None:
-        """Control hook: while holding, a stiff height servo with the press effort as feed-forward."""
-        if self._z_hold is not None:
-            d = self.data
-            d.ctrl[self._press] = self._z_hold_effort + _HOLD_STIFFNESS_N_PER_M * (self._z_hold - d.qpos[self._qz])
+        """Control hook while holding: a stiff height servo with the press effort as feed-forward."""
+        d = self.data
+        d.ctrl[self._press] = self._z_hold_effort + _HOLD_STIFFNESS_N_PER_M * (self._z_hold - d.qpos[self._qz])
 
     def _trace_values(self) -> list[float]:
         d = self.data
