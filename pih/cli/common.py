@@ -5,7 +5,7 @@ from __future__ import annotations
 import functools
 from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, ParamSpec, TypeVar
+from typing import TYPE_CHECKING, Annotated, Any, ParamSpec, TypeVar
 
 import typer
 from rich.console import Console
@@ -24,20 +24,20 @@ if not stdout.is_terminal:
     stdout.width = 200  # a piped or captured table keeps one line per strategy
 stderr = Console(stderr=True, highlight=False)
 
-ConfigsOption = Annotated[
-    Path | None,
-    typer.Option(
-        "--configs", metavar="DIR", help="The configs/ folder fragments come from (default: $PIH_CONFIGS, else the "
-        "nearest configs/ above the campaign file, else the shipped one).",
-    ),
-]  # fmt: skip
-ModelsOption = Annotated[
-    Path | None,
-    typer.Option(
-        "--models", metavar="DIR", help="The folder model files are named in (default: $PIH_MODELS, else the "
-        "project's models/).",
-    ),
-]  # fmt: skip
+
+def _folder_option(flag: str, help_text: str) -> Any:
+    return Annotated[Path | None, typer.Option(flag, metavar="DIR", help=help_text)]
+
+
+ConfigsOption = _folder_option(
+    "--configs",
+    "The configs/ folder fragments come from (default: $PIH_CONFIGS, else the nearest configs/ above "
+    "the campaign file, else the shipped one).",
+)
+ModelsOption = _folder_option(
+    "--models",
+    "The folder model files are named in (default: $PIH_MODELS, else the project's models/).",
+)
 
 
 class ClickStyleCommand(TyperCommand):
