@@ -21,19 +21,25 @@ from pih.trial import TrialTask, run_trial, scene_for
 
 class RecordingRig(Rig):
     """A rig that keeps the control vector of every physics step (after the robot's control hooks wrote it),
-    so the same steps can be replayed bare."""
+    and any state set between steps (a start that teaches the sagging tool's position moves the mount), so
+    the same steps can be replayed bare."""
 
     def __init__(self, *args, **kwargs) -> None:
         super().__init__(*args, **kwargs)
         self.initial_qpos: np.ndarray | None = None
         self.controls: list[np.ndarray] = []
+        self.state_writes: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # step index -> (qpos, qvel) set before it
+        self._stepped: tuple[np.ndarray, np.ndarray] | None = None
         self._mj_step = self._recorded_step
 
     def _recorded_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         if self.initial_qpos is None:  # the state the trial's first step starts from
             self.initial_qpos = data.qpos.copy()
+        elif not (np.array_equal(data.qpos, self._stepped[0]) and np.array_equal(data.qvel, self._stepped[1])):
+            self.state_writes[len(self.controls)] = (data.qpos.copy(), data.qvel.copy())
         self.controls.append(data.ctrl.copy())
         mujoco.mj_step(model, data)
+        self._stepped = (data.qpos.copy(), data.qvel.copy())
 
 
 @dataclass
@@ -47,8 +53,9 @@ def raw_step_seconds(task: TrialTask) -> RawReplay:
     """Wall time of bare mj_step over the very steps of the trial (same model, start and controls).
 
     This is the physics limit the rig's overhead is measured against: no sensor, no checks, no Python
-    control law, just the recorded control vector written before each step. `reproduces` checks that the
-    replay is the trial's physics: its final state equals the trial's.
+    control law, just the recorded control vector written before each step (and the state where the trial
+    set it between steps). `reproduces` checks that the replay is the trial's physics: its final state
+    equals the trial's.
     """
     recorded: list[RecordingRig] = []
 
@@ -64,9 +71,11 @@ def raw_step_seconds(task: TrialTask) -> RawReplay:
     data = mujoco.MjData(model)
     data.qpos[:] = rig.initial_qpos
     mujoco.mj_forward(model, data)
-    controls = rig.controls
+    controls, writes = rig.controls, rig.state_writes
     start = time.perf_counter()
-    for ctrl in controls:
+    for k, ctrl in enumerate(controls):
+        if k in writes:
+            data.qpos[:], data.qvel[:] = writes[k]
         data.ctrl[:] = ctrl
         mujoco.mj_step(model, data)
     seconds = time.perf_counter() - start

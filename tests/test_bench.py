@@ -15,18 +15,24 @@ from pih.run.plan import plan
 from pih.trial import run_trial
 from tests.conftest import small_campaign
 
+TILTED = {"position": {"kind": "uniform_square", "half_width_mm": 4.0}, "orientation": {"kind": "cone", "max_deg": 5.0}}
+
 
 @pytest.mark.parametrize("scenario", ["round_60mm", "car_16mm"])
 def test_raw_baseline_replays_every_step_of_the_trial(write_campaign, scenario: str) -> None:
-    strategy = "car" if scenario == "car_16mm" else "spiral_60mm"
+    # on CaR's scene a tilted start sags the soft joint, and the start moves the mount between steps
+    strategy, error = ("car", TILTED) if scenario == "car_16mm" else ("spiral_60mm", None)
     data = small_campaign(trials=1, scenario=scenario, strategies=[strategy], reference=None,
-                          limits={"time_budget_s": 1.5})  # fmt: skip
+                          limits={"time_budget_s": 1.5}, **({"initial_error": error} if error else {}))  # fmt: skip
     task = plan(load_campaign(write_campaign(data)))[0]
     replay = raw_step_seconds(task)
     row = run_trial(task).row
     dt = task.scenario.physics.timestep_s
     tare_steps = round(task.scenario.sensors["wrist"].params["tare_s"] / dt)
-    assert replay.steps >= round(row["time_s"] / dt) + tare_steps  # a soft tool settles more than one tare
+    if scenario == "round_60mm":
+        assert replay.steps == round(row["time_s"] / dt) + tare_steps
+    else:  # a soft tool settles more than one tare period
+        assert replay.steps > round(row["time_s"] / dt) + tare_steps
     assert replay.reproduces, "bare mj_step over the recorded controls must end in the trial's own final state"
     assert replay.seconds > 0
 

@@ -78,6 +78,13 @@ def exit_codes(fn: Callable[P, R]) -> Callable[P, R]:
         except KeyboardInterrupt:
             typer.echo("interrupted", err=True)
             raise typer.Exit(130) from None
+        except Exception:
+            from pih.cli import interrupted
+
+            if not interrupted():  # a Ctrl-C can surface as another error (ImportError from a compiled module)
+                raise
+            typer.echo("interrupted", err=True)
+            raise typer.Exit(130) from None
 
     return wrapper
 

@@ -183,9 +183,14 @@ def test_help_is_quick_and_imports_no_physics() -> None:
 
 
 def test_ctrl_c_during_start_up_is_a_clean_exit(write_campaign, tmp_path: Path) -> None:
-    """SIGINT while a real `pih run campaign` is still importing and loading: exit 130, no traceback."""
+    """SIGINT while a real `pih run campaign` is still importing and loading: exit 130, no traceback.
+
+    (Before about 30 ms the interpreter itself is starting and no program can catch it.) Python may end a
+    process whose interrupt passed through an embedded interpreter call by SIGINT itself rather than by the
+    exit code: to a shell both read as 130.
+    """
     campaign = str(write_campaign(small_campaign()))
-    for delay in (0.05, 0.6):
+    for delay in (0.05, 0.2, 0.3, 0.6):
         out = str(tmp_path / f"run-{delay}")
         process = subprocess.Popen([sys.executable, "-m", "pih", "run", "campaign", campaign, "--out", out],
                                    stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
@@ -193,5 +198,5 @@ def test_ctrl_c_during_start_up_is_a_clean_exit(write_campaign, tmp_path: Path) 
         time.sleep(delay)
         process.send_signal(signal.SIGINT)
         _, stderr = process.communicate(timeout=60)
-        assert "Traceback" not in stderr, stderr
-        assert process.returncode == 130, (process.returncode, stderr)
+        assert "Traceback" not in stderr and "╭" not in stderr, stderr  # neither Python's nor Typer's
+        assert process.returncode in (130, -signal.SIGINT), (process.returncode, stderr)

@@ -159,7 +159,7 @@ def test_ctrl_c_on_a_parallel_run_says_how_to_resume(serial_rows, write_campaign
     _, stderr = process.communicate(timeout=60)
     if process.returncode == 0:
         pytest.skip("the run finished before the interrupt landed")
-    assert process.returncode == 130, stderr
+    assert process.returncode in (130, -signal.SIGINT), stderr  # see tests/cli: both read as 130 in a shell
     assert f"--out {out} --resume" in stderr
     assert json.loads((out / "manifest.json").read_text())["status"] == "interrupted"
     subprocess.run([*command, "--resume"], check=True, capture_output=True, timeout=120)
