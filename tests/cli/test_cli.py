@@ -185,12 +185,13 @@ def test_help_is_quick_and_imports_no_physics() -> None:
 def test_ctrl_c_during_start_up_is_a_clean_exit(write_campaign, tmp_path: Path) -> None:
     """SIGINT while a real `pih run campaign` is still importing and loading: exit 130, no traceback.
 
-    (Before about 30 ms the interpreter itself is starting and no program can catch it.) Python may end a
-    process whose interrupt passed through an embedded interpreter call by SIGINT itself rather than by the
-    exit code: to a shell both read as 130.
+    (In its first tens of milliseconds, longer on a loaded machine, the interpreter itself is starting and no
+    program can catch a signal; the delays here land in pih's own imports.) Python may end a process whose
+    interrupt passed through an embedded interpreter call by SIGINT itself rather than by the exit code: to a
+    shell both read as 130.
     """
     campaign = str(write_campaign(small_campaign()))
-    for delay in (0.05, 0.2, 0.3, 0.6):
+    for delay in (0.25, 0.4, 0.7):
         out = str(tmp_path / f"run-{delay}")
         process = subprocess.Popen([sys.executable, "-m", "pih", "run", "campaign", campaign, "--out", out],
                                    stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
