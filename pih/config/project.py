@@ -117,8 +117,8 @@ def listed_project(*, configs: Path | None = None, models: Path | None = None) -
 
 
 def find_campaign(name_or_path: Path, *, configs: Path | None = None) -> Path:
-    """A campaign file: the path as given, or a campaign name (`quickstart`) in the project of the current
-    directory, the `--configs` project, or the shipped project."""
+    """A campaign file: the path as given, or a campaign name (`quickstart`) looked up in the `--configs` (or
+    `$PIH_CONFIGS`) project, then the project of the current directory, then the shipped project."""
     if name_or_path.is_file() or name_or_path.suffix or len(name_or_path.parts) > 1:
         return name_or_path
     roots = []

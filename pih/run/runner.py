@@ -13,7 +13,7 @@ from typing import Any
 from pih.config import CampaignSpec
 from pih.errors import InputError
 from pih.rows import Row, row_key
-from pih.run.executors import make_executor
+from pih.run.executors import EXECUTORS, make_executor
 from pih.run.plan import plan
 from pih.run.provenance import new_manifest, now
 from pih.store import RunDirectory
@@ -53,6 +53,8 @@ def run_campaign(
     """
     tasks = plan(spec, strategies=strategies)
     keys = {t.key for t in tasks}
+    if executor is not None:
+        EXECUTORS.get(executor)  # an unknown name is refused before anything is written
     if resume and not run_dir.exists():
         raise InputError(f"{run_dir.path}: no run to resume ({run_dir.manifest_path.name} not found)")
     if not resume and run_dir.path.exists() and any(run_dir.path.iterdir()):

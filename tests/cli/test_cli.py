@@ -132,6 +132,16 @@ def test_resume_needs_out_and_unknown_strategy_filter(write_campaign) -> None:
     assert result.stderr.startswith("error:"), "no empty progress bar before an early error"
 
 
+def test_an_unknown_executor_is_refused_before_anything_is_written(write_campaign, tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    args = ["run", "campaign", str(write_campaign(small_campaign(trials=1))), "--out", str(out), "--executor", "dask"]
+    result = runner.invoke(app, args)
+    assert result.exit_code == 2 and "unknown executor 'dask'" in result.stderr and "process, serial" in result.stderr
+    assert not out.exists()
+    serial = runner.invoke(app, [*args[:-1], "serial"])
+    assert serial.exit_code == 0, serial.output
+
+
 def test_variant_run_replays_by_label_and_refuses_an_ambiguous_name(write_campaign, tmp_path: Path) -> None:
     variants = [{"name": "slow"}, {"name": "fast", "params": {"speed_mm_s": 4.0}}]
     out = tmp_path / "run"
