@@ -48,11 +48,6 @@ def final_offset_figure(view: RunView, target: Path) -> Path | None:
     return target
 
 
-def trace_path_columns(trace: pd.DataFrame) -> tuple[str, str]:
-    """The trace's true peg-tip position columns in the plane."""
-    return "x_m", "y_m"
-
-
 def wrench_columns(trace: pd.DataFrame) -> list[str]:
     """The first wrench sensor's six columns (`<sensor>_fx_n` ... `<sensor>_mz_nm`)."""
     fx = next((c for c in trace.columns if c.endswith("fx_n")), None)
@@ -85,10 +80,9 @@ def trace_figure(trace_csv: Path, view: RunView, target: Path) -> Path:
     label, trial, outcome = trace_subject(view, trace_csv)
     fig = Figure(figsize=(10, 4), layout="constrained")
     path_ax, force_ax = fig.subplots(1, 2, width_ratios=[1, 1.6])
-    x_column, y_column = trace_path_columns(trace)
-    path_ax.plot(trace[x_column] * 1e3, trace[y_column] * 1e3, lw=1.2, label="peg centre")
+    path_ax.plot(trace["x_m"] * 1e3, trace["y_m"] * 1e3, lw=1.2, label="peg centre")
     path_ax.plot(trace["cmd_x_m"] * 1e3, trace["cmd_y_m"] * 1e3, "--", lw=0.8, label="commanded")
-    path_ax.plot(trace[x_column].iloc[0] * 1e3, trace[y_column].iloc[0] * 1e3, "go", ms=5, label="start")
+    path_ax.plot(trace["x_m"].iloc[0] * 1e3, trace["y_m"].iloc[0] * 1e3, "go", ms=5, label="start")
     clearance = view.arm(label).fact_mm("radial_clearance")
     if clearance is not None:
         angle = np.linspace(0, 2 * math.pi, 100)

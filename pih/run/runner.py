@@ -72,7 +72,7 @@ def run_campaign(
                 )
         else:
             rows = []
-            manifest = dict(manifest) if manifest is not None else _minimal_manifest(spec)
+            manifest = dict(manifest) if manifest is not None else new_manifest(spec, campaign_file=None, arms=[])
             if scene_xml is not None:
                 run_dir.write_text("scene.xml", scene_xml)
         done = {row_key(r) for r in rows}
@@ -102,10 +102,6 @@ def run_campaign(
         manifest.update(status="complete", finished=now())
         run_dir.write_manifest(manifest)
     return RunSummary(run_dir=run_dir, rows=rows + finished, ran=len(finished), skipped=len(tasks) - len(todo))
-
-
-def _minimal_manifest(spec: CampaignSpec) -> dict[str, Any]:
-    return new_manifest(spec, campaign_file=None, arms=[])
 
 
 def _refuse_changed(run_dir: RunDirectory, manifest: dict[str, Any], spec: CampaignSpec) -> None:

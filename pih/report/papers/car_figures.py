@@ -10,7 +10,6 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from pih.report.figures import trace_path_columns
 from pih.report.papers.car_tables import success_attempt
 
 OUTCOMES = (  # the paper's colours: first, second, third success, failure
@@ -86,8 +85,7 @@ def turning_path_figure(trace_csv: Path, hole_radius_mm: float | None, title: st
         return None
     fig = Figure(figsize=(5.5, 5), layout="constrained")
     ax = fig.add_subplot()
-    x_column, y_column = trace_path_columns(trace)
-    x, y = trace[x_column] * 1e3, trace[y_column] * 1e3
+    x, y = trace["x_m"] * 1e3, trace["y_m"] * 1e3
     for sign, colour, width, name in ((1, "tab:blue", 3.0, "counterclockwise"), (-1, "tab:orange", 1.0, "clockwise")):
         turning = np.sign(trace["spin_rad_s"]) == sign  # the broad ccw line shows under a cw path that retraces it
         ax.plot(x.where(turning), y.where(turning), color=colour, lw=width, alpha=0.8, label=f"turning {name}")
