@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from pih.config import AzimuthSweep, Fixed, InitialErrorSpec, Normal, UniformDisc, UniformSquare
+from pih.config import AzimuthSweep, Fixed, InitialErrorSpec, Normal, UniformDisc, UniformDistance, UniformSquare
 
 
 def sample_initial_error(spec: InitialErrorSpec, rng: np.random.Generator, trial: int = 0) -> dict[str, float]:
@@ -33,12 +33,16 @@ def sample_initial_error(spec: InitialErrorSpec, rng: np.random.Generator, trial
 
 
 def _sample_position(
-    spec: UniformDisc | UniformSquare | Normal | Fixed, rng: np.random.Generator
+    spec: UniformDisc | UniformDistance | UniformSquare | Normal | Fixed, rng: np.random.Generator
 ) -> tuple[float, float]:
     if isinstance(spec, Fixed):
         return spec.x_mm, spec.y_mm
     if isinstance(spec, UniformDisc):
         radius = spec.radius_mm * math.sqrt(rng.uniform())
+        angle = rng.uniform(0.0, 2.0 * math.pi)
+        return radius * math.cos(angle), radius * math.sin(angle)
+    if isinstance(spec, UniformDistance):
+        radius = spec.max_mm * rng.uniform()
         angle = rng.uniform(0.0, 2.0 * math.pi)
         return radius * math.cos(angle), radius * math.sin(angle)
     if isinstance(spec, UniformSquare):

@@ -100,6 +100,7 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
         "initial_error": task.initial_error,
     }
     rig: Rig | None = None
+    robot: Robot | None = None
     status, success, reason, info = "ok", False, "", {}
     try:
         rig, robot = open_rig(task.scenario, limits=task.limits, seed=task.seed, label=label, trace=trace,
@@ -119,7 +120,9 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
         status = "error"
         reason = f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=-3)}"
     own: dict[str, Any] = {**(rig.notes if rig is not None else {}), **info}  # notes survive a stop
-    claimed = sorted(k for k in own if is_reserved(k))
+    truth = rig.ground_truth() if rig is not None else _NO_RIG
+    measured = robot.measurements() if robot is not None else {}
+    claimed = sorted(k for k in own if is_reserved(k) or k in truth or k in measured)
     if claimed:
         status, success = "error", False
         reason = (
@@ -129,7 +132,8 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
         )
     row.update({k: v for k, v in own.items() if k not in claimed})
     row.update(status=status, success=bool(success and status == "ok"), reason=reason)
-    row.update(rig.ground_truth() if rig is not None else _NO_RIG)
+    row.update(measured)
+    row.update(truth)
     row["wall_s"] = time.perf_counter() - wall_start
     artifacts = []
     if trace and rig is not None and rig.trace is not None:

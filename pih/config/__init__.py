@@ -21,6 +21,7 @@ from pih.config.samplers import (
     Normal,
     OrientationCone,
     UniformDisc,
+    UniformDistance,
     UniformSquare,
 )
 from pih.config.scenario import PhysicsSpec, RobotSpec, ScenarioSpec, SensorSpec, ValiditySpec
@@ -46,6 +47,7 @@ __all__ = [
     "StrategySpec",
     "Strict",
     "UniformDisc",
+    "UniformDistance",
     "UniformSquare",
     "ValiditySpec",
     "VariantSpec",

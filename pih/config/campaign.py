@@ -45,6 +45,8 @@ class ReferenceRow(Strict):
     accuracy: Annotated[float, Field(ge=0, le=1)] | None = None
     mean_abs_error_deg: NonNegativeFloat | None = None
     std_error_deg: NonNegativeFloat | None = None
+    # Paper-specific figures by name (paper 002's joint power); left out of the dump when empty, so old hashes hold.
+    values: Annotated[dict[str, float], Field(exclude_if=lambda v: not v)] = {}
     note: str = ""
 
 

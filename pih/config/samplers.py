@@ -16,6 +16,14 @@ class UniformDisc(Strict):
     radius_mm: PositiveFloat
 
 
+class UniformDistance(Strict):
+    """Offset whose distance from the hole axis is uniform in [0, max_mm] (radius-uniform), at a uniform angle:
+    "a uniformly distributed random position error ranging from 0 to 5 mm" (paper 002, V-C)."""
+
+    kind: Literal["uniform_distance"]
+    max_mm: PositiveFloat
+
+
 class UniformSquare(Strict):
     """Offset uniform over a square of side 2·half_width centred on the hole axis."""
 
@@ -55,9 +63,12 @@ class AzimuthSweep(Strict):
     azimuth_step_deg: Annotated[float, Field(gt=0, le=360)] = 10.0
 
 
-PositionError = Annotated[Union[UniformDisc, UniformSquare, Normal, Fixed], Field(discriminator="kind")]  # noqa: UP007
+PositionSampler = Union[UniformDisc, UniformDistance, UniformSquare, Normal, Fixed]  # noqa: UP007
+PositionError = Annotated[PositionSampler, Field(discriminator="kind")]
 OrientationError = Annotated[Union[OrientationCone, AzimuthSweep], Field(discriminator="kind")]  # noqa: UP007
-UNION_TAGS = frozenset({"uniform_disc", "uniform_square", "normal", "fixed", "cone", "azimuth_sweep"})
+UNION_TAGS = frozenset(
+    {"uniform_disc", "uniform_distance", "uniform_square", "normal", "fixed", "cone", "azimuth_sweep"}
+)
 
 
 class InitialErrorSpec(Strict):

@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 import re
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -79,17 +80,11 @@ def trace_figure(trace_csv: Path, view: RunView, target: Path) -> Path:
     trace = pd.read_csv(trace_csv)
     label, trial, outcome = trace_subject(view, trace_csv)
     fig = Figure(figsize=(10, 4), layout="constrained")
-    path_ax, force_ax = fig.subplots(1, 2, width_ratios=[1, 1.6])
-    path_ax.plot(trace["x_m"] * 1e3, trace["y_m"] * 1e3, lw=1.2, label="peg centre")
-    path_ax.plot(trace["cmd_x_m"] * 1e3, trace["cmd_y_m"] * 1e3, "--", lw=0.8, label="commanded")
-    path_ax.plot(trace["x_m"].iloc[0] * 1e3, trace["y_m"].iloc[0] * 1e3, "go", ms=5, label="start")
-    clearance = view.arm(label).fact_mm("radial_clearance")
-    if clearance is not None:
-        angle = np.linspace(0, 2 * math.pi, 100)
-        path_ax.plot(clearance * np.cos(angle), clearance * np.sin(angle), "k", lw=0.8, label="capture circle")
-    path_ax.plot(0, 0, "k+", ms=8)
-    path_ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal", title="path in the plane (hole at 0, 0)")
-    path_ax.legend(fontsize=7)
+    if not {"x_m", "y_m", "cmd_x_m", "cmd_y_m"} <= set(trace.columns):  # a robot with other paths (two arms)
+        force_ax = fig.subplots(1, 1)
+    else:
+        path_ax, force_ax = fig.subplots(1, 2, width_ratios=[1, 1.6])
+        _path_panel(path_ax, trace, view.arm(label).fact_mm("radial_clearance"))
     moment_ax = force_ax.twinx()
     columns = wrench_columns(trace)
     for column, color in zip(columns[:3], ("C0", "C1", "C2"), strict=False):
@@ -104,6 +99,19 @@ def trace_figure(trace_csv: Path, view: RunView, target: Path) -> Path:
     fig.suptitle(f"{label}, trial {trial}: {outcome}" if trial is not None else label)
     fig.savefig(target, dpi=120)
     return target
+
+
+def _path_panel(path_ax: Any, trace: pd.DataFrame, clearance: float | None) -> None:
+    """The peg centre's true and commanded path in the plane, around the capture circle."""
+    path_ax.plot(trace["x_m"] * 1e3, trace["y_m"] * 1e3, lw=1.2, label="peg centre")
+    path_ax.plot(trace["cmd_x_m"] * 1e3, trace["cmd_y_m"] * 1e3, "--", lw=0.8, label="commanded")
+    path_ax.plot(trace["x_m"].iloc[0] * 1e3, trace["y_m"].iloc[0] * 1e3, "go", ms=5, label="start")
+    if clearance is not None:
+        angle = np.linspace(0, 2 * math.pi, 100)
+        path_ax.plot(clearance * np.cos(angle), clearance * np.sin(angle), "k", lw=0.8, label="capture circle")
+    path_ax.plot(0, 0, "k+", ms=8)
+    path_ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal", title="path in the plane (hole at 0, 0)")
+    path_ax.legend(fontsize=7)
 
 
 def write_figures(run_path: Path, view: RunView) -> list[Path]:

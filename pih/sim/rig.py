@@ -4,8 +4,8 @@ Every physics step runs the robots' control hooks, steps MuJoCo, checks penetrat
 its own schedule, and watches the trial: the time budget and the safety stop (on any sensor that reads a
 load) raise `TrialStop`, a failed trial with its reason; a non-finite state or a penetration beyond a fraction
 of the radial clearance raises `InvalidSimulation`. The robot's primitives (`pih.sim.robots`) are built on
-`step` and `run`. Ground truth (where the peg tip is against the hole) is read here for the row and the
-success test, never handed to a strategy as a reading.
+`step` and `run`. Ground truth (where the peg tip is against the hole: the scene's `Goal`) is read here for
+the row and the success test, never handed to a strategy as a reading.
 """
 
 from __future__ import annotations
@@ -74,6 +74,7 @@ class Rig:
         self.model = scene.model
         self.data = mujoco.MjData(self.model)
         self.facts = scene.facts
+        self.layout = scene.layout  # what the scene tells its robot kind about placing itself
         self.dt = self.model.opt.timestep
         self.limits = limits
         self.sensors = sensors
@@ -84,9 +85,12 @@ class Rig:
         self._check_every = math.gcd(*(s.every for s in sensors.values())) or 1  # steps between state checks
         self._clock = next(iter(sensors.values()), None)  # trace rows follow the first sensor's samples
         self._controls: list[Callable[[], None]] = []
-        self._mj_step = mujoco.mj_step  # an instrumented rig (pih bench) wraps it
+        self._split = False  # hooks run between mj_step1 and mj_step2 (on the current state's kinematics)
+        self._mj_step = mujoco.mj_step  # an instrumented rig (pih bench) wraps these
+        self._mj_step1 = mujoco.mj_step1
+        self._mj_step2 = mujoco.mj_step2
         self._diverged = self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC]
-        self._tip = self.model.site("tip").id
+        self.goal = scene.goal(self.model, self.data, scene.facts)
         self._pen_fraction = validity.max_penetration_fraction
         self._pen_limit = validity.max_penetration_fraction * self.facts.radial_clearance_m
 
@@ -101,8 +105,14 @@ class Rig:
 
     # ------------------------------------------------------------------ set-up
 
-    def add_control(self, hook: Callable[[], None]) -> None:
-        """Run `hook` before every physics step (a robot's control law, e.g. a held axis) until removed."""
+    def add_control(self, hook: Callable[[], None], *, reads_kinematics: bool = False) -> None:
+        """Run `hook` before every physics step (a robot's control law, e.g. a held axis) until removed.
+
+        With `reads_kinematics` the rig steps as `mj_step1`, hooks, `mj_step2` from then on, so a law that
+        reads Jacobians, the mass matrix or bias forces sees those of the state it acts on (a 1 kHz loop
+        measuring, then commanding), not those of the step before.
+        """
+        self._split |= reads_kinematics
         if hook not in self._controls:
             self._controls.append(hook)
 
@@ -140,6 +150,11 @@ class Rig:
                 if columns:
                     self.add_trace([f"{sensor_name}_{c}" for c in columns], sensor.trace_values)
 
+    @property
+    def armed(self) -> bool:
+        """Whether the strategy has the rig (the clock, budget, safety stop and trace apply)."""
+        return self._armed
+
     # ------------------------------------------------------------------ clock
 
     @property
@@ -158,9 +173,15 @@ class Rig:
     def step(self) -> None:
         """One physics step, with the control hooks before it and the checks and sensor samples after."""
         d = self.data
-        for control in self._controls:
-            control()
-        self._mj_step(self.model, d)
+        if self._split:
+            self._mj_step1(self.model, d)
+            for control in self._controls:
+                control()
+            self._mj_step2(self.model, d)
+        else:
+            for control in self._controls:
+                control()
+            self._mj_step(self.model, d)
         self._steps += 1
         if d.ncon:
             contact = d.contact
@@ -221,29 +242,27 @@ class Rig:
 
     def tip_z(self) -> float:
         """Height of the peg tip (the centre of its end face) in the world."""
-        return float(self.data.site_xpos[self._tip, 2])
+        return self.goal.tip_z()
 
     def true_offset(self) -> tuple[float, float]:
         """The peg tip's true offset from the hole axis (m): for the success test and rows, not strategies."""
-        x, y, _ = self.data.site_xpos[self._tip]
-        return float(x), float(y)
+        return self.goal.true_offset()
 
     def is_inserted(self) -> bool:
-        """Success, defined once: tip below the insertion depth, within the clearance of the hole axis."""
-        depth = self.facts.surface_z_m - self.tip_z()
-        return depth >= self.facts.insertion_depth_m - 1e-9 and math.hypot(*self.true_offset()) <= (
-            self.facts.success_radius_m
-        )
+        """Success, as the scene's goal defines it (a fixed hole: tip at depth, within the clearance)."""
+        return self.goal.is_inserted()
 
     def ground_truth(self) -> dict[str, Any]:
-        """The row's physics fields: simulated time, final offset and depth, penetration, finiteness, peak load."""
+        """The row's physics fields: simulated time, final offset and depth, penetration, finiteness, peak load,
+        and any the scene's goal adds."""
         x, y = self.true_offset()
         return {
             "time_s": self.time,
             "final_offset_mm": (x**2 + y**2) ** 0.5 / 1e-3,
-            "final_depth_mm": (self.facts.surface_z_m - self.tip_z()) / 1e-3,
+            "final_depth_mm": self.goal.depth() / 1e-3,
             "max_penetration_mm": self.max_penetration_m / 1e-3,
             "finite": self.finite,
             "max_force_n": self.max_force_n,
             "max_moment_nm": self.max_moment_nm,
+            **self.goal.extra_fields(),
         }

@@ -229,3 +229,20 @@ def test_a_strategy_whose_primitives_the_robot_lacks_is_refused(write_campaign, 
     )  # fmt: skip
     result = runner.invoke(app, ["validate", str(write_campaign(data))])
     assert result.exit_code == 2 and "needs the carriage primitives spin" in result.stderr
+
+
+def test_reference_values_are_strict_numbers_and_leave_the_hash_alone_when_absent(write_campaign) -> None:
+    """Paper-specific figures (`values`) load as numbers only; a campaign without them keeps its old hash."""
+    plain = small_campaign()
+    with_values = small_campaign()
+    with_values["reference"]["strategies"]["Archimedes spiral"]["values"] = {"joint_power_total_w": 1}
+    spec = load_campaign(write_campaign(with_values))
+    assert spec.reference.strategies["Archimedes spiral"].values == {"joint_power_total_w": 1.0}
+    empty = small_campaign()
+    empty["reference"]["strategies"]["Archimedes spiral"]["values"] = {}
+    plain_spec = load_campaign(write_campaign(plain, "plain.yaml"))
+    assert load_campaign(write_campaign(empty, "empty.yaml")).content_hash() == plain_spec.content_hash()
+    assert "values" not in plain_spec.model_dump(mode="json")["reference"]["strategies"]["Archimedes spiral"]
+    with_values["reference"]["strategies"]["Archimedes spiral"]["values"] = {"joint_power_total_w": "1.25"}
+    with pytest.raises(InputError, match="joint_power_total_w"):
+        load_campaign(write_campaign(with_values, "bad.yaml"))

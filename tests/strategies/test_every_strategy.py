@@ -7,6 +7,7 @@ import pytest
 from pih.load import load_campaign
 from pih.rows import differing_fields
 from pih.run.plan import plan
+from pih.sim.scenes import SCENES
 from pih.strategies import STRATEGIES
 from pih.trial import run_trial
 from tests.conftest import small_campaign
@@ -20,6 +21,8 @@ def strategy_setup(name: str, tiny_models) -> dict:
         return {"scenario": "keyed_60mm", "strategies": [{"name": name, "params": params}]}
     if name in ("car", "contact_estimate"):
         return {"scenario": "car_16mm", "strategies": [{"name": name}]}
+    if name == "layered_search":
+        return {"scenario": "layered_coil", "strategies": [{"name": name}]}
     return {"strategies": [{"name": name}]}
 
 
@@ -30,5 +33,6 @@ def test_strategy_runs_valid_and_reruns_identically(name: str, write_campaign, t
     task = plan(load_campaign(write_campaign(data)))[0]
     first, second = run_trial(task).row, run_trial(task).row
     assert first["status"] == "ok", first["reason"]  # an invalid or error row fails the strategy
-    assert first["finite"] and first["max_penetration_mm"] < 0.2 * 0.05
+    clearance_mm = SCENES.get(task.scenario.scene).facts(task.scenario).radial_clearance_m / 1e-3
+    assert first["finite"] and first["max_penetration_mm"] < 0.2 * clearance_mm
     assert differing_fields(first, second) == []

@@ -42,6 +42,11 @@ class Robot(ABC):
     def place(self, initial_error: dict[str, float]) -> None:
         """Put the robot at the trial's sampled start, settled and tared, and hand the rig to the strategy."""
 
+    def measurements(self) -> dict[str, Any]:
+        """Row fields the robot measured during the trial (e.g. joint power): written by the trial machinery
+        after the strategy is done, and refused from a strategy like ground truth."""
+        return {}
+
     @property
     def notes(self) -> dict[str, Any]:
         """The strategy's running notes (its own row fields), kept even when a stop ends the trial."""

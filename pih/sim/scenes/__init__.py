@@ -9,32 +9,19 @@ can record every arm's facts in its manifest, where the report reads them.
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import ClassVar
+from typing import Any, ClassVar
 
 import mujoco
 from pydantic import BaseModel
 
 from pih.config import ScenarioSpec
 from pih.registry import Registry
+from pih.sim.facts import SceneFacts
+from pih.sim.goal import FixedHole, Goal
 
-
-@dataclass(frozen=True)
-class SceneFacts:
-    """Geometry the rig, the success test and the report read, in metres, hole axis at x = y = 0."""
-
-    radial_clearance_m: float
-    polygon_error_m: float
-    insertion_depth_m: float
-    surface_z_m: float
-    sensor_height_m: float  # wrist sensor origin above the peg tip, along the peg axis
-    peg_length_m: float
-    hole_radius_m: float  # nominal (the circle the polygon approximates)
-
-    @property
-    def success_radius_m(self) -> float:
-        """Largest offset of an inserted peg: the clearance, plus what the polygonal hole adds at its corners."""
-        return self.radial_clearance_m + self.polygon_error_m
+GoalFactory = Callable[[mujoco.MjModel, mujoco.MjData, SceneFacts], Goal]
 
 
 @dataclass
@@ -42,6 +29,8 @@ class BuiltScene:
     spec: mujoco.MjSpec
     model: mujoco.MjModel
     facts: SceneFacts
+    goal: GoalFactory = FixedHole  # what success is in this scene (pih.sim.goal)
+    layout: Any = None  # what the scene's robot kind needs to place itself (e.g. robots.dual_arm.DualArmLayout)
 
 
 class Scene(ABC):

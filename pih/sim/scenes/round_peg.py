@@ -13,6 +13,7 @@ from pih.config import PhysicsSpec, ScenarioSpec, Strict
 from pih.sim.physics import apply_options, set_contact
 from pih.sim.robots import carriage
 from pih.sim.scenes import BuiltScene, Scene, SceneFacts
+from pih.sim.scenes.rings import boxes_for_polygon_error, polygon_error
 from pih.sim.sensors import mount_sensors
 
 MM = 1e-3
@@ -48,20 +49,6 @@ class RoundPegParams(Strict):
         if length is not None and depth >= length:
             raise ValueError(f"must be shorter than the peg (peg_length_mm is {length})")
         return depth
-
-
-def boxes_for_polygon_error(radius_m: float, error_m: float, *, multiple_of: int = 8) -> int:
-    """Fewest boxes whose N-gon (apothem = radius) stays within `error_m` of the circle at its corners.
-
-    The corner of an N-gon with apothem r lies at r / cos(π/N); N is rounded up to a multiple of 8 so the
-    ring is symmetric about both axes and both diagonals.
-    """
-    n = math.ceil(math.pi / math.acos(radius_m / (radius_m + error_m)))
-    return multiple_of * math.ceil(n / multiple_of)
-
-
-def polygon_error(radius_m: float, boxes: int) -> float:
-    return radius_m * (1.0 / math.cos(math.pi / boxes) - 1.0)
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,382 @@
+"""Two torque-controlled 7-DOF arms (paper 002, V-B): the task arm holds the peg, the assist arm the ring.
+
+Each arm runs motion/force hybrid control in its end-effector frame E at 1 kHz, in the rig's per-step
+control hook: force along E_z (the insertion direction), motion in E_x-E_y, orientation held, and a posture
+task for the redundant seventh joint in the null space. The law is operational-space control with gravity
+and Coriolis compensation, from MuJoCo's own functions:
+
+    F = Λ (K e + D (ẋ_d - ẋ)) [+ the axial force],  Λ = (J M⁻¹ Jᵀ)⁻¹,
+    τ = Jᵀ F + (I - Jᵀ Λ J M⁻¹) τ_posture + qfrc_bias,  saturated at the joint torque limits,
+
+with J from `mj_jacSite` at the held part's reference point and J M⁻¹ from `mj_solveM`. Both arms are
+computed together (their Jacobian columns never overlap), in buffers allocated once. Tracking is what this
+gives with what a torque-controlled arm has and the law does not model: the joints' residual friction and
+damping (`pih.sim.robots.panda`), the F/T estimate's noise, and the 1 ms loop. The rig steps
+`mj_step1`, this law, `mj_step2`, so the law reads the state it acts on.
+
+The external force the task arm feels is read from a wrench sensor between the hand and the peg. The Panda
+estimates it from its joint torque sensors and its model, J⁺ᵀ(τ_measured - τ_model): with the model exact
+(as here) that equals the load the hand transmits, so the F/T reading with its noise stands for it.
+
+E is world-aligned in the plane: the parts' frames have z up, so E_z (down) is -z, and E_x-E_y is the world
+x-y plane. A strategy commands positions of the held parts in that plane, the axial force of the task arm,
+and the assist arm's compliance; the robot measures joint power for the row.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Annotated, Any
+
+import mujoco
+import numpy as np
+from pydantic import PositiveFloat
+
+from pih.config import AsTuple
+from pih.sim.effective_mass import belt_effective_mass, translational_inverse_inertia
+from pih.sim.rig import Rig, SafetyStop
+from pih.sim.robots import Robot, RobotParams, panda
+from pih.sim.sensors import Sensor
+from pih.sim.sensors.wrench import WrenchSensor
+
+MM = 1e-3
+Posture = Annotated[tuple[float, float, float, float, float, float, float], AsTuple]  # rad, joints 1-7
+TASK, ASSIST = "task", "assist"
+ARMS = (TASK, ASSIST)
+_AXIAL = 2  # world z: the axis of E_z
+_WARM_S = 0.3  # the law settles the start posture's small transient before the sensors are tared
+
+
+def arm_prefix(arm: str) -> str:
+    """The name prefix of one arm's joints, actuators and links."""
+    return f"{arm}/"
+
+
+@dataclass(frozen=True)
+class DualArmLayout:
+    """What the scene tells the robot: each arm's names, the site on the part it holds, where that site
+    starts (a world site), and which parts the sampled error moves."""
+
+    arms: dict[str, panda.PandaNames]
+    held_sites: dict[str, str]
+    start_sites: dict[str, str]
+    error_moves: tuple[str, ...]
+
+
+class DualArmParams(RobotParams):
+    """Gains of the hybrid law, and the start: every value is stated with a reason in the scenario YAML."""
+
+    wrench_sensor: str = "task_ft"
+    motion_frequency_rad_s: PositiveFloat = 30.0
+    rotation_frequency_rad_s: PositiveFloat = 30.0
+    damping_ratio: PositiveFloat = 1.0
+    compliant_frequency_rad_s: PositiveFloat = 3.0
+    axial_damping_n_s_per_m: PositiveFloat = 250.0
+    posture_stiffness_nm_per_rad: PositiveFloat = 10.0
+    posture_damping_nms_per_rad: PositiveFloat = 2.0
+    touch_force_n: PositiveFloat = 2.0
+    press_ramp_s: PositiveFloat = 0.2
+    task_posture_rad: Posture = (0.0, 0.3, 0.0, -2.2, 0.0, 2.5, 0.0)
+    assist_posture_rad: Posture = (0.0, 0.3, 0.0, -2.2, 0.0, 2.5, 0.0)
+
+
+class DualArm(Robot):
+    """The two arms' primitives, each advancing simulated time through the rig.
+
+    Set-up: `place`. State the robot knows: `time`, `dt`, `held_xy`, `commanded_xy`, `lateral_force`,
+    `axial_force`, `effective_mass`. Commands: `touch_down`, `press`, `search` (per-step plane paths for
+    either arm, until the lateral force crosses a threshold), `push`, `set_compliant`. Joint power, RMS torque
+    and velocity per joint, and the last detection are the robot's measurements for the row.
+    """
+
+    name = "dual_arm"
+    Params = DualArmParams
+    params: DualArmParams
+
+    def __init__(self, rig: Rig, params: DualArmParams, sensors: dict[str, Sensor]) -> None:
+        super().__init__(rig, params, sensors)
+        sensor = sensors[params.wrench_sensor]
+        if not isinstance(sensor, WrenchSensor):
+            raise TypeError(f"the task arm reads a wrench sensor, and {params.wrench_sensor!r} is {sensor.name!r}")
+        layout = rig.layout
+        if not isinstance(layout, DualArmLayout):
+            raise TypeError("the dual-arm robot needs a scene that lays out two arms (a DualArmLayout)")
+        self.sensor = sensor
+        self.layout = layout
+        self.model, self.data = m, _ = rig.model, rig.data
+        self.dt = rig.dt
+        self.facts = rig.facts
+        self.index = {a: panda.ArmIndex.resolve(m, layout.arms[a]) for a in ARMS}
+        self._sites = np.array([m.site(layout.held_sites[a]).id for a in ARMS])
+        self._dofs = np.concatenate([self.index[a].dofs for a in ARMS])
+        self._qpos = np.concatenate([self.index[a].qpos for a in ARMS])
+        self._actuators = np.concatenate([self.index[a].actuators for a in ARMS])
+        self._limits = np.tile(panda.TORQUE_LIMITS_NM, 2)
+        self._speed_limits = np.tile(panda.VELOCITY_LIMITS_RAD_S, 2)
+        self._posture = np.concatenate([params.task_posture_rad, params.assist_posture_rad])
+        nv = m.nv
+        # buffers reused every step
+        self._jac = np.zeros((2, 6, nv))
+        self._jac_flat = self._jac.reshape(12, nv)
+        self._jminv = np.zeros((12, nv))
+        self._error = np.zeros((2, 6))
+        self._velocity_target = np.zeros((2, 6))
+        self._tau_posture = np.zeros(nv)
+        # commands, per arm (rows: task, assist)
+        self.target_pos = np.zeros((2, 3))
+        self.target_xmat = np.tile(np.eye(3), (2, 1, 1))
+        self.target_vel = np.zeros((2, 3))
+        self._stiffness = np.zeros((2, 6))
+        self._damping = np.zeros((2, 6))
+        self._axial_force = np.zeros(2)  # N pushed along E_z (down) by an arm in force mode
+        self._force_mode = np.zeros(2, dtype=bool)
+        for arm in ARMS:
+            self._set_gains(arm, plane=params.motion_frequency_rad_s)
+        # measurements
+        self._tau = np.zeros(2 * panda.JOINTS)
+        self._power_s = np.zeros(2)  # ∫ Σ|τ q̇| dt per arm
+        self._tau2_s = np.zeros(2 * panda.JOINTS)
+        self._qd2_s = np.zeros(2 * panda.JOINTS)
+        self._measured_s = 0.0
+        self._saturated_steps = 0
+        self.detected_at_s: float | None = None
+        self.detected_offset_m: float | None = None
+        rig.add_control(self._control, reads_kinematics=True)
+        rig.add_trace(
+            (*(f"{a}_{c}_m" for a in ARMS for c in "xyz"), "power_task_w", "power_assist_w",
+             *(f"{a}_{q}_{j}" for a in ARMS for q in ("tau", "qd") for j in range(1, 8))),
+            self._trace_values,
+        )  # fmt: skip
+
+    @classmethod
+    def required_sensors(cls, params: DualArmParams) -> dict[str, str]:
+        return {params.wrench_sensor: WrenchSensor.name}
+
+    # ------------------------------------------------------------------ set-up
+
+    def place(self, initial_error: dict[str, float]) -> None:
+        """Both parts at their start sites (the sampled offset added to the parts it moves), solved by IK
+        with the parts level; hold there, settle, tare, and start the clock."""
+        m, d, layout = self.model, self.data, self.layout
+        mujoco.mj_kinematics(m, d)
+        offset = np.array([initial_error.get("x_mm", 0.0) * MM, initial_error.get("y_mm", 0.0) * MM, 0.0])
+        for row, arm in enumerate(ARMS):
+            target = d.site_xpos[m.site(layout.start_sites[arm]).id].copy()
+            if arm in layout.error_moves:
+                target += offset
+            posture = np.asarray(self.params.task_posture_rad if arm == TASK else self.params.assist_posture_rad)
+            panda.solve_ik(m, d, self.index[arm], site=int(self._sites[row]), target_pos=target,
+                           target_xmat=np.eye(3), q_rest=posture)  # fmt: skip
+            self.target_pos[row] = target
+        d.qvel[:] = 0.0
+        self._posture = d.qpos[self._qpos].copy()  # the null space holds the start's elbow
+        mujoco.mj_forward(m, d)
+        self.rig.run(round(_WARM_S / self.dt))
+        self.rig.settle()
+        self.rig.tare()
+        self.rig.arm()
+        self._power_s[:] = 0.0
+        self._tau2_s[:] = 0.0
+        self._qd2_s[:] = 0.0
+        self._measured_s = 0.0
+        self._saturated_steps = 0
+
+    # ------------------------------------------------------------------ state the robot knows
+
+    @property
+    def time(self) -> float:
+        return self.rig.time
+
+    def held_xy(self, arm: str) -> np.ndarray:
+        """Where the arm's held part is in the plane (m), from its joint encoders and kinematics."""
+        return self.data.site_xpos[self._sites[ARMS.index(arm)], :2].copy()
+
+    def commanded_xy(self, arm: str) -> np.ndarray:
+        return self.target_pos[ARMS.index(arm), :2].copy()
+
+    def lateral_force(self) -> float:
+        """|F| in E_x-E_y of the task arm's external-force reading (N)."""
+        fx, fy = self.sensor.reading[:2]
+        return math.hypot(fx, fy)
+
+    def axial_force(self) -> float:
+        """The task arm's external force along E_z (N): positive when the peg presses on something."""
+        return float(self.sensor.reading[2])
+
+    def effective_mass(self, arm: str) -> float:
+        """The belt average of the arm's effective mass in the search plane at its present posture (paper 002,
+        eq. 6), the held part included (it is part of M(q) here)."""
+        mujoco.mj_forward(self.model, self.data)
+        row = ARMS.index(arm)
+        site = int(self._sites[row])
+        inverse = translational_inverse_inertia(self.model, self.data, site=site, dofs=self.index[arm].dofs)
+        return belt_effective_mass(inverse, self.data.site_xmat[site])
+
+    # ------------------------------------------------------------------ commands
+
+    def set_compliant(self, arm: str, compliant: bool) -> None:
+        """Low stiffness in E_x-E_y for `arm` (it follows what pushes it), or back to the motion gains."""
+        p = self.params
+        self._set_gains(arm, plane=p.compliant_frequency_rad_s if compliant else p.motion_frequency_rad_s)
+
+    def touch_down(self, force_n: float, *, max_travel_m: float, timeout_s: float = 5.0) -> bool:
+        """Lower the task arm's part at the touch force until it meets something, then ramp to `force_n`.
+
+        False if it travelled `max_travel_m` first (it went into a hole without touching) or met nothing in
+        `timeout_s`; it is then left pressing at the touch force.
+        """
+        touch = self.params.touch_force_n
+        self._set_axial_force(TASK, touch)
+        site = self._sites[0]
+        floor = self.data.site_xpos[site, 2] - max_travel_m
+        sensor, d = self.sensor, self.data
+        self.rig.run(math.ceil(timeout_s / self.dt),
+                     until=lambda: sensor.reading[2] >= 0.5 * touch or d.site_xpos[site, 2] < floor)  # fmt: skip
+        touched = bool(sensor.reading[2] >= 0.5 * touch and d.site_xpos[site, 2] >= floor)
+        if touched:
+            self.press(force_n)
+        return touched
+
+    def press(self, force_n: float) -> None:
+        """Ramp the task arm's axial force from its present value to `force_n` over the ramp time."""
+        start = self._axial_force[0]
+        steps = max(1, math.ceil(self.params.press_ramp_s / self.dt))
+        for k in range(1, steps + 1):
+            self._axial_force[0] = start + (force_n - start) * k / steps
+            self.rig.step()
+
+    def search(
+        self, paths: dict[str, np.ndarray], *, threshold_n: float, hole: str, until: Callable[[], bool] | None = None
+    ) -> bool:
+        """Move each arm's part along its plane path (N, 2; m, one point per step, relative to where it is
+        commanded now) until the lateral force reaches `threshold_n`; then stop there. True if detected.
+
+        The detection's time, and the true offset of the peg from `hole`'s axis at that moment, are recorded
+        for the row (ground truth for the failure analysis; the strategy never sees it).
+        """
+        rows = [(ARMS.index(a), path) for a, path in paths.items()]
+        origins = {row: self.target_pos[row, :2].copy() for row, _ in rows}
+        steps = max(len(path) for _, path in rows)
+        detected = False
+        try:
+            for k in range(steps):
+                for row, path in rows:
+                    i = min(k, len(path) - 1)
+                    self.target_pos[row, :2] = origins[row] + path[i]
+                    self.target_vel[row, :2] = (path[i] - path[i - 1]) / self.dt if 0 < i == k else 0.0
+                self.rig.step()
+                if self.lateral_force() >= threshold_n or (until is not None and until()):
+                    detected = self.lateral_force() >= threshold_n
+                    break
+        finally:
+            self.target_vel[:] = 0.0
+        if detected:
+            self.detected_at_s = self.time
+            self.detected_offset_m = math.hypot(*self.rig.goal.offsets()[hole])
+        return detected
+
+    def push(self, force_n: float, duration_s: float) -> None:
+        """Compliant insertion: stop where the parts are, let the task arm comply in E_x-E_y (so a peg on the
+        bore's rim can centre itself), push it along E_z with `force_n` for `duration_s`, then stiffen again."""
+        for row in range(2):
+            self.target_pos[row, :2] = self.data.site_xpos[self._sites[row], :2]
+        self.set_compliant(TASK, True)
+        self._set_axial_force(TASK, force_n)
+        self.rig.run(math.ceil(duration_s / self.dt))
+        self.target_pos[0, :2] = self.data.site_xpos[self._sites[0], :2]
+        self.set_compliant(TASK, False)
+
+    # ------------------------------------------------------------------ the row
+
+    def measurements(self) -> dict[str, Any]:
+        """Joint power (mean Σ_i |τ_i q̇_i| per arm over the trial), RMS torque and velocity per joint, torque
+        saturation, and the last detection."""
+        span = max(self._measured_s, 1e-12)
+        rms_tau = np.sqrt(self._tau2_s / span).reshape(2, -1)
+        rms_qd = np.sqrt(self._qd2_s / span).reshape(2, -1)
+        power = self._power_s / span
+        return {
+            "joint_power_task_w": float(power[0]),
+            "joint_power_assist_w": float(power[1]),
+            "joint_power_total_w": float(power.sum()),
+            "rms_torque_task_nm": rms_tau[0].tolist(),
+            "rms_torque_assist_nm": rms_tau[1].tolist(),
+            "rms_velocity_task_rad_s": rms_qd[0].tolist(),
+            "rms_velocity_assist_rad_s": rms_qd[1].tolist(),
+            "torque_saturated_s": self._saturated_steps * self.dt,
+            "detected_at_s": self.detected_at_s,
+            "detected_offset_mm": None if self.detected_offset_m is None else self.detected_offset_m / MM,
+        }
+
+    # ------------------------------------------------------------------ the control law
+
+    def _set_gains(self, arm: str, *, plane: float) -> None:
+        p = self.params
+        row = ARMS.index(arm)
+        frequency = np.array([plane, plane, p.motion_frequency_rad_s, *(3 * [p.rotation_frequency_rad_s])])
+        self._stiffness[row] = frequency**2
+        self._damping[row] = 2 * p.damping_ratio * frequency
+        if self._force_mode[row]:
+            self._stiffness[row, _AXIAL] = self._damping[row, _AXIAL] = 0.0
+
+    def _set_axial_force(self, arm: str, force_n: float) -> None:
+        """Put the arm's E_z axis in force mode with `force_n` (the free speed is force / axial damping)."""
+        row = ARMS.index(arm)
+        self._force_mode[row] = True
+        self._stiffness[row, _AXIAL] = self._damping[row, _AXIAL] = 0.0
+        self._axial_force[row] = force_n
+
+    def _control(self) -> None:
+        """One 1 kHz update of both arms' torques (see the module docstring)."""
+        m, d = self.model, self.data
+        jac = self._jac
+        for row in range(2):
+            mujoco.mj_jacSite(m, d, jac[row, :3], jac[row, 3:], int(self._sites[row]))
+        mujoco.mj_solveM(m, d, self._jminv, self._jac_flat)  # rows: J M⁻¹
+        jminv = self._jminv.reshape(2, 6, -1)
+        lam = np.linalg.inv(jac @ jminv.transpose(0, 2, 1))  # (2, 6, 6) operational-space inertia
+        velocity = jac @ d.qvel  # (2, 6)
+        error = self._error
+        error[:, :3] = self.target_pos - d.site_xpos[self._sites]
+        rotation = d.site_xmat[self._sites].reshape(2, 3, 3)
+        error[:, 3:] = 0.5 * np.cross(rotation, self.target_xmat, axis=1).sum(axis=2)
+        self._velocity_target[:, :3] = self.target_vel
+        acceleration = self._stiffness * error + self._damping * (self._velocity_target - velocity)
+        force = (lam @ acceleration[:, :, None])[:, :, 0]
+        p = self.params
+        force[:, _AXIAL] -= self._force_mode * (self._axial_force + p.axial_damping_n_s_per_m * velocity[:, _AXIAL])
+        qd = d.qvel[self._dofs]
+        posture = self._tau_posture
+        posture[self._dofs] = p.posture_stiffness_nm_per_rad * (self._posture - d.qpos[self._qpos])
+        posture[self._dofs] -= p.posture_damping_nms_per_rad * qd
+        null = (lam @ (jminv @ posture)[:, :, None])[:, :, 0]
+        tau = self._jac_flat.T @ (force - null).reshape(12) + posture + d.qfrc_bias
+        applied = np.clip(tau[self._dofs], -self._limits, self._limits, out=self._tau)
+        d.ctrl[self._actuators] = applied
+        if self.rig.armed:
+            self._measure(applied, qd, saturated=bool((np.abs(tau[self._dofs]) > self._limits).any()))
+
+    def _measure(self, tau: np.ndarray, qd: np.ndarray, *, saturated: bool) -> None:
+        dt = self.dt
+        power = np.abs(tau * qd)
+        self._power_s[0] += power[:7].sum() * dt
+        self._power_s[1] += power[7:].sum() * dt
+        self._tau2_s += tau * tau * dt
+        self._qd2_s += qd * qd * dt
+        self._measured_s += dt
+        self._saturated_steps += saturated
+        if (np.abs(qd) > self._speed_limits).any():
+            joint = int(np.argmax(np.abs(qd) / self._speed_limits))
+            raise SafetyStop(
+                f"{ARMS[joint // 7]} arm joint {joint % 7 + 1} at {abs(qd[joint]):.2f} rad/s, over its "
+                f"{self._speed_limits[joint]:.3f} rad/s limit, at t={self.time:.3f} s"
+            )
+
+    def _trace_values(self) -> list[float]:
+        d = self.data
+        qd = d.qvel[self._dofs]
+        power = np.abs(self._tau * qd)
+        return [*d.site_xpos[self._sites].reshape(6), power[:7].sum(), power[7:].sum(), *self._tau[:7], *qd[:7],
+                *self._tau[7:], *qd[7:]]  # fmt: skip
