@@ -35,7 +35,9 @@ robot:
   rotation_frequency_rad_s: 30.0 # the same for the held orientation
   damping_ratio: 1.0             # critically damped
   compliant_frequency_rad_s: 3.0 # async: about 40 N/m in E_x-E_y, so the ring follows the peg at under 0.5 N per 10 mm
-  axial_damping_n_s_per_m: 250.0 # the force axis' free speed = force / damping: 8 mm/s at the 2 N touch force
+  axial_damping_n_s_per_m: 1000.0  # the force axis' free speed = force / damping: 5 mm/s at a 5 N press, slower than
+                                   # the spiral, so a peg that drops into a bore sinks less than the spiral moves
+                                   # before the bore's wall stops it; 2 mm/s at the 2 N touch
   posture_stiffness_nm_per_rad: 10.0  # the null-space posture task only keeps the elbow where it started
   posture_damping_nms_per_rad: 2.0
   touch_force_n: 2.0             # gentle first contact

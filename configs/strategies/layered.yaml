@@ -16,9 +16,10 @@ params:
   detect_force_n: 12.0       # not stated: a peg riding on the bore's rounded edge is pushed sideways by at most
                              # press x tan(60°) = 8.7 N; a peg stopped by the bore's wall builds past that within
                              # 0.3 s (about 4 kN/m x 10 mm/s)
-  insert_force_n: 10.0       # not stated: twice the press; the free speed is 10 N / 250 N·s/m = 40 mm/s
-  insert_duration_s: 0.4     # not stated: 16 mm of free travel, past the ring and the 10 mm insertion depth, short of
-                             # the depth at which the peg's top would leave the ring (25 mm with the ring 5 mm up)
+  insert_force_n: 10.0       # not stated: twice the press; the free speed is 10 N / 1000 N·s/m = 10 mm/s
+  insert_duration_s: 1.5     # not stated: 15 mm of free travel: past the ring (5 mm) and the 10 mm insertion depth,
+                             # and, with the few mm a peg sinks before detection, short of the 25 mm at which its
+                             # top would leave a ring held 5 mm above the coil
   split_weight_j_m: 1.0e-9   # not stated: lambda of eq. 5. At the uni-spiral's 1 mm and 10 mm/s with 4-5 kg
                              # effective masses, the kinetic terms are ~2e-4 J and the 1/p terms ~4e-6 J (2 %):
                              # the split follows the masses, and no arm's pitch can go to zero

@@ -38,7 +38,7 @@ class LayeredSearchParams(StrategyParams):
     fall_through_mm: PositiveFloat = 5.0
     detect_force_n: PositiveFloat = 12.0
     insert_force_n: PositiveFloat = 10.0
-    insert_duration_s: PositiveFloat = 0.4
+    insert_duration_s: PositiveFloat = 1.5
     split_weight_j_m: float = 1e-9
 
     @model_validator(mode="after")

@@ -46,7 +46,17 @@ Posture = Annotated[tuple[float, float, float, float, float, float, float], AsTu
 TASK, ASSIST = "task", "assist"
 ARMS = (TASK, ASSIST)
 _AXIAL = 2  # world z: the axis of E_z
-_WARM_S = 0.3  # the law settles the start posture's small transient before the sensors are tared
+# ½ vee(Rᵀ - R) = ½ (R12 - R21, R20 - R02, R01 - R10) = (row-major R) @ _VEE
+_VEE = np.zeros((9, 3))
+_VEE[[5, 6, 1], [0, 1, 2]], _VEE[[7, 2, 3], [0, 1, 2]] = 0.5, -0.5
+_WARM_S = 0.15  # five time constants of the 30 rad/s law: the start posture settles before the tare
+
+
+def _compact(indices: np.ndarray) -> slice | np.ndarray:
+    """A slice where the indices are consecutive (a view, far cheaper every step than fancy indexing)."""
+    if np.array_equal(indices, np.arange(indices[0], indices[0] + len(indices))):
+        return slice(int(indices[0]), int(indices[0]) + len(indices))
+    return indices
 
 
 def arm_prefix(arm: str) -> str:
@@ -73,7 +83,7 @@ class DualArmParams(RobotParams):
     rotation_frequency_rad_s: PositiveFloat = 30.0
     damping_ratio: PositiveFloat = 1.0
     compliant_frequency_rad_s: PositiveFloat = 3.0
-    axial_damping_n_s_per_m: PositiveFloat = 250.0
+    axial_damping_n_s_per_m: PositiveFloat = 1000.0
     posture_stiffness_nm_per_rad: PositiveFloat = 10.0
     posture_damping_nms_per_rad: PositiveFloat = 2.0
     touch_force_n: PositiveFloat = 2.0
@@ -110,9 +120,9 @@ class DualArm(Robot):
         self.facts = rig.facts
         self.index = {a: panda.ArmIndex.resolve(m, layout.arms[a]) for a in ARMS}
         self._sites = np.array([m.site(layout.held_sites[a]).id for a in ARMS])
-        self._dofs = np.concatenate([self.index[a].dofs for a in ARMS])
-        self._qpos = np.concatenate([self.index[a].qpos for a in ARMS])
-        self._actuators = np.concatenate([self.index[a].actuators for a in ARMS])
+        self._dofs = _compact(np.concatenate([self.index[a].dofs for a in ARMS]))
+        self._qpos = _compact(np.concatenate([self.index[a].qpos for a in ARMS]))
+        self._actuators = _compact(np.concatenate([self.index[a].actuators for a in ARMS]))
         self._limits = np.tile(panda.TORQUE_LIMITS_NM, 2)
         self._speed_limits = np.tile(panda.VELOCITY_LIMITS_RAD_S, 2)
         self._posture = np.concatenate([params.task_posture_rad, params.assist_posture_rad])
@@ -121,13 +131,23 @@ class DualArm(Robot):
         self._jac = np.zeros((2, 6, nv))
         self._jac_flat = self._jac.reshape(12, nv)
         self._jminv = np.zeros((12, nv))
+        self._jminv3 = self._jminv.reshape(2, 6, nv)
+        self._jminv3_t = self._jminv3.transpose(0, 2, 1)
+        self._site_ids = [int(site) for site in self._sites]
+        self._low = -self._limits
+        self._arm_of_joint = np.repeat(np.eye(2), panda.JOINTS, axis=0)  # (14, 2): sums joints per arm
+        self._posture_gain = params.posture_stiffness_nm_per_rad
+        self._posture_damping = params.posture_damping_nms_per_rad
+        self._axial_damping = params.axial_damping_n_s_per_m
         self._error = np.zeros((2, 6))
-        self._velocity_target = np.zeros((2, 6))
+        self._inverse_inertia = np.zeros((2, 6, 6))
+        self._force = np.zeros((2, 6))
+        self._null = np.zeros((2, 6))
+        self._inverse_speed_limits = np.diag(1.0 / self._speed_limits)  # |q̇| @ this: each joint's fraction
         self._tau_posture = np.zeros(nv)
         # commands, per arm (rows: task, assist)
         self.target_pos = np.zeros((2, 3))
-        self.target_xmat = np.tile(np.eye(3), (2, 1, 1))
-        self.target_vel = np.zeros((2, 3))
+        self.target_vel = np.zeros((2, 6))  # the held parts' velocity feed-forward (rotation: always zero)
         self._stiffness = np.zeros((2, 6))
         self._damping = np.zeros((2, 6))
         self._axial_force = np.zeros(2)  # N pushed along E_z (down) by an arm in force mode
@@ -329,45 +349,51 @@ class DualArm(Robot):
         self._axial_force[row] = force_n
 
     def _control(self) -> None:
-        """One 1 kHz update of both arms' torques (see the module docstring)."""
+        """One 1 kHz update of both arms' torques (see the module docstring).
+
+        Λ a and Λ J M⁻¹ τ_posture are two solves with one Cholesky factor of Λ⁻¹ per arm; the orientation
+        error ½ Σ r_i × r_d,i is the vee of R_d Rᵀ - R R_dᵀ (R_d = I: the parts are held level).
+        """
         m, d = self.model, self.data
         jac = self._jac
-        for row in range(2):
-            mujoco.mj_jacSite(m, d, jac[row, :3], jac[row, 3:], int(self._sites[row]))
+        mujoco.mj_jacSite(m, d, jac[0, :3], jac[0, 3:], self._site_ids[0])
+        mujoco.mj_jacSite(m, d, jac[1, :3], jac[1, 3:], self._site_ids[1])
         mujoco.mj_solveM(m, d, self._jminv, self._jac_flat)  # rows: J M⁻¹
-        jminv = self._jminv.reshape(2, 6, -1)
-        lam = np.linalg.inv(jac @ jminv.transpose(0, 2, 1))  # (2, 6, 6) operational-space inertia
         velocity = jac @ d.qvel  # (2, 6)
         error = self._error
-        error[:, :3] = self.target_pos - d.site_xpos[self._sites]
-        rotation = d.site_xmat[self._sites].reshape(2, 3, 3)
-        error[:, 3:] = 0.5 * np.cross(rotation, self.target_xmat, axis=1).sum(axis=2)
-        self._velocity_target[:, :3] = self.target_vel
-        acceleration = self._stiffness * error + self._damping * (self._velocity_target - velocity)
-        force = (lam @ acceleration[:, :, None])[:, :, 0]
-        p = self.params
-        force[:, _AXIAL] -= self._force_mode * (self._axial_force + p.axial_damping_n_s_per_m * velocity[:, _AXIAL])
+        np.subtract(self.target_pos, d.site_xpos[self._sites], out=error[:, :3])
+        error[:, 3:] = d.site_xmat[self._sites] @ _VEE  # held level: ½ vee(Rᵀ - R) from the row-major R
+        demand = self._stiffness * error + self._damping * (self.target_vel - velocity)
         qd = d.qvel[self._dofs]
         posture = self._tau_posture
-        posture[self._dofs] = p.posture_stiffness_nm_per_rad * (self._posture - d.qpos[self._qpos])
-        posture[self._dofs] -= p.posture_damping_nms_per_rad * qd
-        null = (lam @ (jminv @ posture)[:, :, None])[:, :, 0]
-        tau = self._jac_flat.T @ (force - null).reshape(12) + posture + d.qfrc_bias
-        applied = np.clip(tau[self._dofs], -self._limits, self._limits, out=self._tau)
+        posture[self._dofs] = self._posture_gain * (self._posture - d.qpos[self._qpos]) - self._posture_damping * qd
+        posture_effect = self._jminv3 @ posture  # J M⁻¹ τ_posture: what the null-space projection takes out
+        inverse_inertia, force, null = self._inverse_inertia, self._force, self._null
+        np.matmul(jac, self._jminv3_t, out=inverse_inertia)  # Λ⁻¹ = J M⁻¹ Jᵀ, symmetric positive definite
+        for row in (0, 1):  # Λ a and Λ J M⁻¹ τ_posture by Cholesky: MuJoCo's, without numpy's overhead
+            mujoco.mju_cholFactor(inverse_inertia[row], 0.0)
+            mujoco.mju_cholSolve(force[row], inverse_inertia[row], demand[row])
+            mujoco.mju_cholSolve(null[row], inverse_inertia[row], posture_effect[row])
+        # a force-controlled E_z gets exactly the commanded force (and damping): Λ's off-diagonal terms would
+        # otherwise turn a lateral tracking error into an axial push (Λ_zx ≈ -3 kg at the task arm's start)
+        axial = -(self._axial_force + self._axial_damping * velocity[:, _AXIAL])
+        force[:, _AXIAL] += self._force_mode * (axial - force[:, _AXIAL])
+        force -= null
+        tau = (self._jac_flat.T @ force.reshape(12) + posture + d.qfrc_bias)[self._dofs]
+        applied = np.maximum(np.minimum(tau, self._limits, out=self._tau), self._low, out=self._tau)
         d.ctrl[self._actuators] = applied
         if self.rig.armed:
-            self._measure(applied, qd, saturated=bool((np.abs(tau[self._dofs]) > self._limits).any()))
+            self._measure(applied, qd, saturated=bool((applied != tau).any()))
 
     def _measure(self, tau: np.ndarray, qd: np.ndarray, *, saturated: bool) -> None:
+        """Accumulate one step of joint power, squared torque and velocity; stop on a joint over its speed."""
         dt = self.dt
-        power = np.abs(tau * qd)
-        self._power_s[0] += power[:7].sum() * dt
-        self._power_s[1] += power[7:].sum() * dt
+        self._power_s += np.abs(tau * qd) @ self._arm_of_joint * dt
         self._tau2_s += tau * tau * dt
         self._qd2_s += qd * qd * dt
         self._measured_s += dt
         self._saturated_steps += saturated
-        if (np.abs(qd) > self._speed_limits).any():
+        if (np.abs(qd) @ self._inverse_speed_limits).max() > 1.0:
             joint = int(np.argmax(np.abs(qd) / self._speed_limits))
             raise SafetyStop(
                 f"{ARMS[joint // 7]} arm joint {joint % 7 + 1} at {abs(qd[joint]):.2f} rad/s, over its "

@@ -40,7 +40,10 @@ COIL_BIT, RING_BIT = 1, 2
 # a held part's frame is world-aligned (z up) when the flange points down with its x along world x (the task
 # arm) or along world -x (the assist arm, which faces it)
 FLIP_ABOUT_X = (0.0, 1.0, 0.0, 0.0)
-PEG_EDGE_SEGMENTS = 72  # capsules round the peg's edge: the chain dips 0.1 mm inside the circle between vertices
+# Only a lip of each bore collides: the peg's edge never reaches past the spiral's 7 mm plus the clearance,
+# and narrow boxes there each meet few of the peg's capsules. The rest of each part is there for its mass.
+LIP_WIDTH_M = 0.015
+PEG_EDGE_SEGMENTS = 72  # capsules round the peg's edge: the chain dips 0.1 mm inside the circle, like the bores
 FLIP_ABOUT_Y = (0.0, 0.0, 1.0, 0.0)
 
 
@@ -186,9 +189,15 @@ def _add_hand(flange: mujoco.MjsBody, name: str) -> mujoco.MjsBody:
     return hand
 
 
+def _no_contact(geom: mujoco.MjsGeom) -> None:
+    geom.contype = geom.conaffinity = 0
+
+
 def _peg_geoms(peg: mujoco.MjsBody, g: LayeredParams) -> list[mujoco.MjsGeom]:
-    """The peg with a rounded bottom edge: a cylinder above the round, a disc inside it, and a chain of capsules
-    along the edge (vertices on the circle, so the chain never stands proud of the peg's radius).
+    """The peg, for contact a sleeve with a rounded bottom edge: its wall (a cylinder above the round) and a chain
+    of capsules along the edge (vertices on the circle, so the chain never stands proud of the peg's radius).
+    The bottom's inside never touches anything: the peg is the bore's size, so whatever it rests on is a
+    crescent at its edge.
 
     A sharp-edged cylinder resting on a ring of boxes meets each box's inner face at the two tips of the
     crescent it rests on, where the engine finds a sideways overlap thinner than the vertical one and reports
@@ -200,7 +209,6 @@ def _peg_geoms(peg: mujoco.MjsBody, g: LayeredParams) -> list[mujoco.MjsGeom]:
     geoms = [
         peg.add_geom(name="peg", type=cylinder, size=[r, (depth - edge) / 2, 0], pos=[0, 0, (depth + edge) / 2],
                      mass=g.peg_mass_kg),
-        peg.add_geom(name="peg_base", type=cylinder, size=[r - edge, edge / 2, 0], pos=[0, 0, edge / 2], mass=0),
     ]  # fmt: skip
     for i in range(PEG_EDGE_SEGMENTS):
         a, b = (2 * math.pi * k / PEG_EDGE_SEGMENTS for k in (i, i + 1))
@@ -230,8 +238,12 @@ def build_layered(scenario: ScenarioSpec, g: LayeredParams) -> BuiltScene:
         return configure
 
     coil = spec.worldbody.add_body(name="coil")
-    add_box_ring(coil, prefix="coil", inner_r=hole_r, outer_r=outer_r, z_bottom=coil_top - g.hole_depth_mm * MM,
+    lip_r = hole_r + LIP_WIDTH_M
+    coil_bottom = coil_top - g.hole_depth_mm * MM
+    add_box_ring(coil, prefix="coil", inner_r=hole_r, outer_r=lip_r, z_bottom=coil_bottom,
                  thickness=g.hole_depth_mm * MM, boxes=boxes, configure=contact(COIL_BIT))  # fmt: skip
+    add_box_ring(coil, prefix="coil_body", inner_r=lip_r, outer_r=outer_r, z_bottom=coil_bottom,
+                 thickness=g.hole_depth_mm * MM, boxes=boxes, configure=_no_contact)  # fmt: skip
     floor = coil.add_geom(name="coil_floor", type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[hole_r, 0.005, 0],
                           pos=[0, 0, coil_top - g.hole_depth_mm * MM - 0.005])  # fmt: skip
     contact(COIL_BIT)(floor)
@@ -257,12 +269,20 @@ def build_layered(scenario: ScenarioSpec, g: LayeredParams) -> BuiltScene:
                                                             quat=list(FLIP_ABOUT_Y))  # fmt: skip
     ring_configure = contact(RING_BIT)
 
-    def ring_box(box: mujoco.MjsGeom) -> None:
-        ring_configure(box)
-        box.mass = g.ring_mass_kg / boxes
+    lip_area, area = lip_r**2 - hole_r**2, outer_r**2 - hole_r**2
 
-    add_box_ring(ring, prefix="ring", inner_r=hole_r, outer_r=outer_r, z_bottom=0.0, thickness=thickness, boxes=boxes,
-                 configure=ring_box)  # fmt: skip
+    def lip_box(box: mujoco.MjsGeom) -> None:
+        ring_configure(box)
+        box.mass = g.ring_mass_kg * lip_area / area / boxes
+
+    def body_box(box: mujoco.MjsGeom) -> None:
+        _no_contact(box)
+        box.mass = g.ring_mass_kg * (1 - lip_area / area) / boxes
+
+    add_box_ring(ring, prefix="ring", inner_r=hole_r, outer_r=lip_r, z_bottom=0.0, thickness=thickness, boxes=boxes,
+                 configure=lip_box)  # fmt: skip
+    add_box_ring(ring, prefix="ring_body", inner_r=lip_r, outer_r=outer_r, z_bottom=0.0, thickness=thickness,
+                 boxes=boxes, configure=body_box)  # fmt: skip
     ring.add_site(name="ring_bottom")
 
     ring_z = coil_top + (g.d_phase_ring_gap_mm if g.stage == "d_phase" else g.ring_gap_mm) * MM
