@@ -23,8 +23,10 @@ NONE_MODE = "none"  # the mode value of a phase an arm does not run
 ARMS = ("task", "assist")  # the robot's two arms, in the row fields' order
 POWER_COLUMNS = {"task": "joint_power_task_w", "assist": "joint_power_assist_w", "total": "joint_power_total_w"}
 POWER_DEFINITION = (
-    "Joint power: per robot arm, the mean over the trial's simulated time of Σ_i |τ_i·q̇_i| over joints 1..7"
-    " (τ the applied joint torque, q̇ the joint velocity), in J/s; total = task arm + assist arm."
+    "Joint power: per robot arm, the mean over the search (the spiral, until its detection) of Σ_i |τ_i·q̇_i| over"
+    " joints 1..7 (τ the applied joint torque, gravity's included; q̇ the joint velocity), in J/s; total = task arm +"
+    " assist arm. The mean over the whole trial, approach and push included, is in the rows as"
+    " `trial_joint_power_*_w`."
 )
 RELATIVE_CHANGE_ROW = "relative change in total joint power"  # the campaign's reference.table row
 BOOTSTRAP_RESAMPLES = 10_000
@@ -127,7 +129,8 @@ def table_i_markdown(groups: list[tuple[str, pd.DataFrame]], reference: Mapping[
     lines += [
         "",
         "Success is over the status-ok trials; time is the mean simulated seconds of the successful ones.",
-        "Joint power is the mean over all status-ok trials of an arm, successes and failures alike.",
+        "Joint power is the mean over the status-ok trials of an arm that searched, successes and failures alike"
+        " (a start within the clearance goes straight through, with no search).",
         POWER_DEFINITION,
         *_footnote_not_ok(groups),
     ]

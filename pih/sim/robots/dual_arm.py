@@ -154,13 +154,10 @@ class DualArm(Robot):
         self._force_mode = np.zeros(2, dtype=bool)
         for arm in ARMS:
             self._set_gains(arm, plane=params.motion_frequency_rad_s)
-        # measurements
+        # measurements: the trial's joint power, and the search's (the paper's figure) with its RMS per joint
         self._tau = np.zeros(2 * panda.JOINTS)
-        self._power_s = np.zeros(2)  # ∫ Σ|τ q̇| dt per arm
-        self._tau2_s = np.zeros(2 * panda.JOINTS)
-        self._qd2_s = np.zeros(2 * panda.JOINTS)
-        self._measured_s = 0.0
-        self._saturated_steps = 0
+        self._searching = False
+        self._reset_measurements()
         self.detected_at_s: float | None = None
         self.detected_offset_m: float | None = None
         rig.add_control(self._control, reads_kinematics=True)
@@ -197,11 +194,7 @@ class DualArm(Robot):
         self.rig.settle()
         self.rig.tare()
         self.rig.arm()
-        self._power_s[:] = 0.0
-        self._tau2_s[:] = 0.0
-        self._qd2_s[:] = 0.0
-        self._measured_s = 0.0
-        self._saturated_steps = 0
+        self._reset_measurements()
 
     # ------------------------------------------------------------------ state the robot knows
 
@@ -280,6 +273,7 @@ class DualArm(Robot):
         origins = {row: self.target_pos[row, :2].copy() for row, _ in rows}
         steps = max(len(path) for _, path in rows)
         detected = False
+        self._searching = True
         try:
             for k in range(steps):
                 for row, path in rows:
@@ -292,6 +286,7 @@ class DualArm(Robot):
                     break
         finally:
             self.target_vel[:] = 0.0
+            self._searching = False
         if detected:
             self.detected_at_s = self.time
             self.detected_offset_m = math.hypot(*self.rig.goal.offsets()[hole])
@@ -311,24 +306,41 @@ class DualArm(Robot):
     # ------------------------------------------------------------------ the row
 
     def measurements(self) -> dict[str, Any]:
-        """Joint power (mean Σ_i |τ_i q̇_i| per arm over the trial), RMS torque and velocity per joint, torque
-        saturation, and the last detection."""
-        span = max(self._measured_s, 1e-12)
-        rms_tau = np.sqrt(self._tau2_s / span).reshape(2, -1)
-        rms_qd = np.sqrt(self._qd2_s / span).reshape(2, -1)
-        power = self._power_s / span
+        """Joint power per arm, the mean of Σ_i |τ_i q̇_i| over the search (the spiral, to its detection: the
+        paper's figure) and over the whole trial; RMS torque and velocity per joint over the search; torque
+        saturation; the last detection. The search's figures are None in a trial that never searched."""
+        searched = self._search_s > 0
+        search = self._search_power_s / self._search_s if searched else None
+        trial = self._power_s / max(self._measured_s, 1e-12)
+
+        def rms(sums: np.ndarray, arm: int) -> list[float] | None:
+            return np.sqrt(sums.reshape(2, -1)[arm] / self._search_s).tolist() if searched else None
+
         return {
-            "joint_power_task_w": float(power[0]),
-            "joint_power_assist_w": float(power[1]),
-            "joint_power_total_w": float(power.sum()),
-            "rms_torque_task_nm": rms_tau[0].tolist(),
-            "rms_torque_assist_nm": rms_tau[1].tolist(),
-            "rms_velocity_task_rad_s": rms_qd[0].tolist(),
-            "rms_velocity_assist_rad_s": rms_qd[1].tolist(),
+            "joint_power_task_w": None if search is None else float(search[0]),
+            "joint_power_assist_w": None if search is None else float(search[1]),
+            "joint_power_total_w": None if search is None else float(search.sum()),
+            "search_s": self._search_s,
+            "trial_joint_power_task_w": float(trial[0]),
+            "trial_joint_power_assist_w": float(trial[1]),
+            "trial_joint_power_total_w": float(trial.sum()),
+            "rms_torque_task_nm": rms(self._tau2_s, 0),
+            "rms_torque_assist_nm": rms(self._tau2_s, 1),
+            "rms_velocity_task_rad_s": rms(self._qd2_s, 0),
+            "rms_velocity_assist_rad_s": rms(self._qd2_s, 1),
             "torque_saturated_s": self._saturated_steps * self.dt,
             "detected_at_s": self.detected_at_s,
             "detected_offset_mm": None if self.detected_offset_m is None else self.detected_offset_m / MM,
         }
+
+    def _reset_measurements(self) -> None:
+        self._power_s = np.zeros(2)  # ∫ Σ|τ q̇| dt per arm, over the trial
+        self._search_power_s = np.zeros(2)  # the same over the search
+        self._tau2_s = np.zeros(2 * panda.JOINTS)  # ∫ τ² dt and ∫ q̇² dt per joint, over the search
+        self._qd2_s = np.zeros(2 * panda.JOINTS)
+        self._measured_s = 0.0
+        self._search_s = 0.0
+        self._saturated_steps = 0
 
     # ------------------------------------------------------------------ the control law
 
@@ -386,13 +398,18 @@ class DualArm(Robot):
             self._measure(applied, qd, saturated=bool((applied != tau).any()))
 
     def _measure(self, tau: np.ndarray, qd: np.ndarray, *, saturated: bool) -> None:
-        """Accumulate one step of joint power, squared torque and velocity; stop on a joint over its speed."""
+        """Accumulate one step of joint power (and, while searching, squared torque and velocity); stop on a
+        joint over its speed limit."""
         dt = self.dt
-        self._power_s += np.abs(tau * qd) @ self._arm_of_joint * dt
-        self._tau2_s += tau * tau * dt
-        self._qd2_s += qd * qd * dt
+        power = np.abs(tau * qd) @ self._arm_of_joint * dt
+        self._power_s += power
         self._measured_s += dt
         self._saturated_steps += saturated
+        if self._searching:
+            self._search_power_s += power
+            self._tau2_s += tau * tau * dt
+            self._qd2_s += qd * qd * dt
+            self._search_s += dt
         if (np.abs(qd) @ self._inverse_speed_limits).max() > 1.0:
             joint = int(np.argmax(np.abs(qd) / self._speed_limits))
             raise SafetyStop(

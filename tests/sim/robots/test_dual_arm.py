@@ -172,6 +172,7 @@ def test_bi_spiral_relative_motion_is_the_uni_spiral() -> None:
 
 def test_joint_power_and_rms_arithmetic_on_constant_torques_and_speeds() -> None:
     rig, robot = placed()  # place resets the measurements and arms the rig
+    robot._searching = True  # as inside `search`: the paper's figures are the search's
     tau = np.array([10.0, -20.0, 5.0, -3.0, 1.0, -2.0, 0.5, -4.0, 8.0, 0.0, 2.0, -1.5, 0.25, 3.0])
     qd = np.array([0.1, 0.2, -0.3, 0.4, -0.5, 0.6, -0.7, 0.05, -0.1, 0.9, 0.0, 0.2, -0.3, 0.4])
     steps = 250
@@ -193,14 +194,20 @@ def test_joint_power_and_rms_arithmetic_on_constant_torques_and_speeds() -> None
     np.testing.assert_allclose(got["rms_velocity_task_rad_s"], np.abs(qd[:7]), rtol=rel)
     np.testing.assert_allclose(got["rms_velocity_assist_rad_s"], np.abs(qd[7:]), rtol=rel)
     assert got["torque_saturated_s"] == pytest.approx(steps * rig.dt, rel=rel)
+    assert got["search_s"] == pytest.approx(2 * steps * rig.dt, rel=rel)
+    assert got["trial_joint_power_total_w"] == pytest.approx(power_task + power_assist, rel=rel)
     assert got["detected_at_s"] is None and got["detected_offset_mm"] is None
 
 
 def test_measurements_after_a_real_hold_are_finite_and_add_up() -> None:
     rig, robot = placed()
     rig.run(500)
+    assert robot.measurements()["joint_power_total_w"] is None  # no search: the search's figures are absent
+    path = np.zeros((500, 2))  # a "search" that holds still
+    assert robot.search({TASK: path}, threshold_n=1e9, hole="ring") is False
     got = robot.measurements()
-    power_keys = ("joint_power_task_w", "joint_power_assist_w", "joint_power_total_w")
+    assert got["search_s"] == pytest.approx(0.5)
+    power_keys = ("joint_power_task_w", "joint_power_assist_w", "joint_power_total_w", "trial_joint_power_total_w")
     for key in power_keys:
         assert isinstance(got[key], float) and math.isfinite(got[key]) and got[key] >= 0.0, key
     assert got["joint_power_total_w"] == pytest.approx(got["joint_power_task_w"] + got["joint_power_assist_w"],
