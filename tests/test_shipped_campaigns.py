@@ -127,3 +127,27 @@ def test_huang_circular_table_2_and_figures(shipped_run) -> None:
     for trace in traces:
         assert (run / trace.replace(".csv", ".png")).is_file()
         assert f"({trace.replace('.csv', '.png')})" in report
+
+
+@pytest.mark.parametrize(
+    ("name", "labels", "tables"),
+    [
+        ("layered_p_phase", ["uni", "bi"], ["### Table I (paper 002)", "### Relative change in total joint power"]),
+        ("layered_d_phase", ["sync", "async"], ["### Table II (paper 002)"]),
+        ("layered_full", ["layered"], ["### Table I (paper 002)", "### Table II (paper 002)"]),
+    ],
+)
+def test_layered_campaigns_run_end_to_end_at_two_trials(tmp_path, name: str, labels: list[str], tables) -> None:
+    out = tmp_path / "run"
+    args = ["run", "campaign", str(REPO / "campaigns" / f"{name}.yaml"), "--trials", "2", "--out", str(out)]
+    result = CliRunner().invoke(app, [*args, "--jobs", "2"])
+    assert result.exit_code == 0, result.output
+    rows = pd.read_json(out / "trials.jsonl", lines=True)
+    assert rows["status"].eq("ok").all() and rows["finite"].all()
+    assert (rows["max_penetration_mm"] < 0.2 * 1.0).all()  # 0.2 of the 1 mm radial clearance
+    summary = pd.read_csv(out / "summary.csv")
+    assert summary["strategy"].tolist() == labels and summary["trials"].eq(2).all()
+    report = (out / "report.md").read_text()
+    assert all(table in report for table in tables)
+    names = {p.name for p in out.glob("*.png")}
+    assert "fig6-rms-joints.png" in names and {f"fig7-paths-{label}.png" for label in labels} <= names

@@ -31,7 +31,7 @@ POWER_DEFINITION = (
 RELATIVE_CHANGE_ROW = "relative change in total joint power"  # the campaign's reference.table row
 BOOTSTRAP_RESAMPLES = 10_000
 BOOTSTRAP_SEED = 20_002  # fixed, so the interval is the same on every rebuild of the report
-FAILURE_KINDS = ("false detection", "jam in insertion", "budget", "no detection", "other")
+FAILURE_KINDS = ("false detection", "jam in insertion", "ring left the peg", "budget", "no detection", "other")
 SPLIT_FIELDS = (  # row field, symbol, unit
     ("split_pitch_task_mm", "p_p", "mm"),
     ("split_pitch_assist_mm", "p_h", "mm"),
@@ -238,8 +238,10 @@ def failure_kind(row: Mapping[str, Any], success_radius_mm: float | None) -> str
     """What made a status-ok trial fail (None for a success), by its last detection first, then its reason.
 
     A detection farther from the searched hole's axis than the success radius is a false detection; one
-    within it that still did not insert jammed; without a detection, a reason naming the time budget is
-    the budget, anything else no detection. A detection whose offset (or radius) is unknown is "other".
+    within it that still did not insert jammed, unless the peg went in so far that its top passed below the
+    ring (`ring_on_peg` and `through_ring` both false: "ring left the peg"); without a detection, a reason
+    naming the time budget is the budget, anything else no detection. A detection whose offset (or radius)
+    is unknown is "other".
     """
     if bool(row.get("success")):
         return None
@@ -247,7 +249,14 @@ def failure_kind(row: Mapping[str, Any], success_radius_mm: float | None) -> str
     if not math.isnan(detected_at):
         if math.isnan(offset) or success_radius_mm is None:
             return "other"
-        return "false detection" if offset > success_radius_mm else "jam in insertion"
+        if offset > success_radius_mm:
+            return "false detection"
+        # in the coil past the insertion depth, but pushed on until the peg's top passed below the ring
+        return (
+            "ring left the peg"
+            if row.get("ring_on_peg") is False and row.get("through_ring") is False
+            else ("jam in insertion")
+        )
     return "budget" if "time budget" in str(row.get("reason") or "") else "no detection"
 
 
@@ -287,7 +296,8 @@ def table_ii_markdown(
         "Success is over the status-ok trials; time is the mean simulated seconds of the successful ones. A failure",
         "is classed by its last detection: farther from the searched hole's axis than the success radius (radial",
         "clearance + polygon error" + (f": {radii}" if radii else ", not recorded for this run") + ") is a false",
-        "detection, within it a jam in insertion; without a detection, a reason naming the time budget is the",
+        "detection, within it a jam in insertion, or the ring left the peg when the peg went on past it; without",
+        "a detection, a reason naming the time budget is the",
         "budget, anything else no detection; other: a detection whose offset was not recorded. Invalid and error",
         "rows are not failures of the strategy and are counted apart.",
     ]

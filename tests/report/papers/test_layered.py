@@ -13,6 +13,7 @@ import pih.report.build as build
 from pih.report.papers.layered import LayeredSection, success_radius_mm
 from pih.report.papers.layered_tables import (
     failure_counts,
+    failure_kind,
     paired_power,
     power_change,
     rate_cell,
@@ -154,13 +155,20 @@ def test_table_ii_groups_failures() -> None:
     view = d_view()
     assert success_radius_mm(view, "sync") == pytest.approx(0.030)
     counts = failure_counts(view.group("sync"), 0.030)
-    assert counts == {"false detection": 1, "jam in insertion": 1, "budget": 1, "no detection": 0, "other": 0,
-                      "invalid": 1, "error": 0}  # fmt: skip
+    assert counts == {"false detection": 1, "jam in insertion": 1, "ring left the peg": 0, "budget": 1,
+                      "no detection": 0, "other": 0, "invalid": 1, "error": 0}  # fmt: skip
+    pushed_past = {"success": False, "detected_at_s": 3.0, "detected_offset_mm": 0.02, "ring_on_peg": False,
+                   "through_ring": False, "reason": ""}  # fmt: skip
+    assert failure_kind(pushed_past, 0.030) == "ring left the peg"
+    assert failure_kind({**pushed_past, "ring_on_peg": True}, 0.030) == "jam in insertion"
     assert failure_counts(view.group("sync"), None)["other"] == 2  # no radius: a detection cannot be judged
     text = "\n".join(LayeredSection().markdown(view, ["sync", "async"]))
-    assert "| sync | sync | 2/5 = 40.0 % [" in text and "(paper 92.0 %) | 5.00 | 1 | 1 | 1 | 0 | 0 | 1 | 0 |" in text
     assert (
-        "| async | async | 5/5 = 100.0 % [" in text and "(paper 100.0 %) | 5.00 | 0 | 0 | 0 | 0 | 0 | 0 | 0 |" in text
+        "| sync | sync | 2/5 = 40.0 % [" in text and "(paper 92.0 %) | 5.00 | 1 | 1 | 0 | 1 | 0 | 0 | 1 | 0 |" in text
+    )
+    assert (
+        "| async | async | 5/5 = 100.0 % [" in text
+        and "(paper 100.0 %) | 5.00 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 0 |" in text
     )
     assert "### Table I (" not in text and "sync 0.03 mm" in text
 
