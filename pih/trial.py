@@ -111,7 +111,7 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
         reason, info = outcome.reason, outcome.info
         success = rig.is_inserted()
         if outcome.finished and not success:
-            reason = "strategy reported the peg inserted, but it is not within the clearance at depth"
+            reason = f"strategy reported the peg inserted, but {rig.goal.shortfall()}"
     except TrialStop as stop:
         reason = str(stop)
     except InvalidSimulation as exc:

@@ -1,5 +1,6 @@
-"""Every shipped campaign end to end: its first 4 trials through the CLI (2 workers) give the very rows recorded
-before issue 8's restructure (tests/data/golden_rows.json), and each paper's tables and figures are in its report.
+"""Every shipped campaign end to end: its first 4 trials (2 for the three slowest) through the CLI (2 workers) give
+the very rows recorded before issue 8's restructure (tests/data/golden_rows.json), and each paper's tables and
+figures are in its report; the layered campaigns (issue 9) run at 2 trials.
 
 One run per campaign, shared by the tests below (about 2.5 min on 2 cores in all, most of it CaR and the
 spiral on CaR's scene).
@@ -20,6 +21,9 @@ from pih.rows import differing_fields, row_key
 from tests.conftest import REPO
 
 GOLDEN = json.loads((REPO / "tests" / "data" / "golden_rows.json").read_text())
+# the three slowest (CaR's 0.125 ms steps, times 4-5 arms) rerun their first 2 golden trials, the rest all 4:
+# the suite stays under 5 minutes on 2 cores
+TRIALS = {"car_spiral_baseline": 2, "car_friction": 2, "car_correction_angle": 2}
 pytestmark = pytest.mark.slow
 
 
@@ -41,8 +45,9 @@ def shipped_run(tiny_models, tmp_path_factory):
                 path = folder / "huang_circular.yaml"
                 path.write_text(yaml.safe_dump(campaign, sort_keys=False, allow_unicode=True))
             out = folder / "run"
+            trials = str(TRIALS.get(name, 4))
             result = CliRunner().invoke(
-                app, ["run", "campaign", str(path), "--trials", "4", "--out", str(out), "--jobs", "2"]
+                app, ["run", "campaign", str(path), "--trials", trials, "--out", str(out), "--jobs", "2"]
             )
             assert result.exit_code == 0, result.output
             runs[name] = out
@@ -59,7 +64,7 @@ def rows_of(run: Path) -> list[dict]:
 @pytest.mark.parametrize("name", sorted(GOLDEN))
 def test_rows_equal_the_golden_rows(shipped_run, name: str) -> None:
     rows = rows_of(shipped_run(name))
-    golden = GOLDEN[name]
+    golden = [g for g in GOLDEN[name] if g["trial"] < TRIALS.get(name, 4)]
     assert [row_key(r) for r in rows] == [row_key(g) for g in golden]
     differences = {row_key(r): differing_fields(g, r) for g, r in zip(golden, rows, strict=True)}
     assert {k: v for k, v in differences.items() if v} == {}
@@ -106,7 +111,7 @@ def test_summary_has_every_arm_in_campaign_order(shipped_run, name: str, labels:
     run = shipped_run(name)
     summary = pd.read_csv(run / "summary.csv")
     assert summary["strategy"].tolist() == labels
-    assert summary["trials"].eq(4).all() and summary["errors"].eq(0).all()
+    assert summary["trials"].eq(TRIALS.get(name, 4)).all() and summary["errors"].eq(0).all()
     report = (run / "report.md").read_text()
     assert all(f"### Table II: {label}" in report for label in labels if label.startswith("CaR"))
 

@@ -40,6 +40,8 @@ robot:
                                    # before the bore's wall stops it; 2 mm/s at the 2 N touch
   posture_stiffness_nm_per_rad: 10.0  # the null-space posture task only keeps the elbow where it started
   posture_damping_nms_per_rad: 2.0
+  task_posture_rad: [0.0, 0.3, 0.0, -2.2, 0.0, 2.5, 0.0]    # IK seeds, elbow up and flange down (the Panda's reach-down
+  assist_posture_rad: [0.0, 0.3, 0.0, -2.2, 0.0, 2.5, 0.0]  # pose); the null space then holds the solved start
   touch_force_n: 2.0             # gentle first contact
   press_ramp_s: 0.2              # then ramp to the strategy's press force
 sensors:

@@ -39,6 +39,10 @@ class Goal(ABC):
     def is_inserted(self) -> bool:
         """Success, defined once for the scene."""
 
+    def shortfall(self) -> str:
+        """Why the peg is not in, for the reason of a trial whose strategy thought it was."""
+        return "it is not within the clearance at depth"
+
     def offsets(self) -> dict[str, tuple[float, float]]:
         """The tip's offset (m) from the axis of each hole of the scene, by name (one fixed hole: "hole")."""
         return {"hole": self.true_offset()}

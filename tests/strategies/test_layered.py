@@ -122,8 +122,11 @@ START = {"x_mm": 1.5, "y_mm": 0.0, "distance_mm": 1.5, "azimuth_deg": 0.0}  # be
 
 @pytest.mark.parametrize(
     "campaign, label",
-    [("layered_p_phase", "uni"), ("layered_p_phase", "bi"), ("layered_d_phase", "sync"),
-     ("layered_d_phase", "async"), ("layered_full", "layered")],
+    [pytest.param("layered_p_phase", "uni", marks=pytest.mark.slow),
+     pytest.param("layered_p_phase", "bi", marks=pytest.mark.slow),
+     pytest.param("layered_d_phase", "sync", marks=pytest.mark.slow),
+     pytest.param("layered_d_phase", "async", marks=pytest.mark.slow),
+     ("layered_full", "layered")],  # bi then async: the slow ones' fields, in the edit-test loop too
 )  # fmt: skip
 def test_one_trial_of_each_stage_succeeds_with_its_fields(campaign: str, label: str) -> None:
     tasks = [t for t in plan(load_campaign(REPO / "campaigns" / f"{campaign}.yaml")) if t.strategy.label == label]

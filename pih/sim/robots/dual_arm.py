@@ -115,7 +115,8 @@ class DualArm(Robot):
             raise TypeError("the dual-arm robot needs a scene that lays out two arms (a DualArmLayout)")
         self.sensor = sensor
         self.layout = layout
-        self.model, self.data = m, _ = rig.model, rig.data
+        self.model, self.data = rig.model, rig.data
+        m = self.model
         self.dt = rig.dt
         self.facts = rig.facts
         self.index = {a: panda.ArmIndex.resolve(m, layout.arms[a]) for a in ARMS}

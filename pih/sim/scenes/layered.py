@@ -155,6 +155,13 @@ class LayeredGoal(Goal):
     def is_inserted(self) -> bool:
         return bool(self.through_ring() if self.g.stage == "p_phase" else self.in_coil() and self.ring_on_peg())
 
+    def shortfall(self) -> str:
+        if self.g.stage == "p_phase":
+            return "it is not through the ring"
+        if not self.in_coil():
+            return "it is not in the coil at depth, within the clearance"
+        return "the ring is no longer on it (the peg went on past the ring)"
+
     def offsets(self) -> dict[str, tuple[float, float]]:
         return {"ring": self.ring_offset(), "coil": self.coil_offset()}
 
