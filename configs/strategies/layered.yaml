@@ -13,9 +13,10 @@ params:
                              # far under the detection threshold
   fall_through_mm: 5.0       # not stated: the approach gap (2 mm) and the ring's 3 mm: a peg that travels this far
                              # without touching went straight through (its start was within the clearance)
-  detect_force_n: 12.0       # not stated: a peg riding on the bore's rounded edge is pushed sideways by at most
-                             # press x tan(60°) = 8.7 N; a peg stopped by the bore's wall builds past that within
-                             # 0.3 s (about 4 kN/m x 10 mm/s)
+  detect_force_n: 8.0        # not stated: a rim riding on the bore's rounded edge is pushed sideways by press x tan θ,
+                             # which passes 8 N only beyond θ = 58°, where the rim is over the edge's crown and
+                             # falling in; 5x the sliding friction. A peg in the bore is pushed against its wall
+                             # through both arms in series (about 2 kN/m): 8 N is 4 mm of the spiral past the wall
   insert_force_n: 10.0       # not stated: twice the press; the free speed is 10 N / 1000 N·s/m = 10 mm/s
   insert_duration_s: 1.5     # not stated: 15 mm of free travel: past the ring (5 mm) and the 10 mm insertion depth,
                              # and, with the few mm a peg sinks before detection, short of the 25 mm at which its

@@ -36,7 +36,7 @@ class LayeredSearchParams(StrategyParams):
     max_radius_mm: PositiveFloat = 7.0
     press_n: PositiveFloat = 5.0
     fall_through_mm: PositiveFloat = 5.0
-    detect_force_n: PositiveFloat = 12.0
+    detect_force_n: PositiveFloat = 8.0
     insert_force_n: PositiveFloat = 10.0
     insert_duration_s: PositiveFloat = 1.5
     split_weight_j_m: float = 1e-9

@@ -26,7 +26,7 @@ from tests.conftest import REPO
 
 MM = 1e-3
 PRESS_N = 5.0  # the strategy's press force (configs/strategies/layered.yaml)
-DETECT_N = 12.0  # and its detection threshold
+DETECT_N = 8.0  # and its detection threshold
 
 
 @cache
