@@ -18,9 +18,11 @@ params:
                              # falling in; 5x the sliding friction. A peg in the bore is pushed against its wall
                              # through both arms in series (about 2 kN/m): 8 N is 4 mm of the spiral past the wall
   insert_force_n: 10.0       # not stated: twice the press; the free speed is 10 N / 1000 N·s/m = 10 mm/s
-  insert_duration_s: 1.5     # not stated: 15 mm of free travel: past the ring (5 mm) and the 10 mm insertion depth,
-                             # and, with the few mm a peg sinks before detection, short of the 25 mm at which its
-                             # top would leave a ring held 5 mm above the coil
+  insert_duration_s: 1.5     # not stated: 15 mm of free travel at 10 mm/s, past the ring (5 mm) and the coil's
+                             # 10 mm insertion depth...
+  insert_depth_mm: 15.0      # ...but the push stops once the tip is 15 mm below the coil's taught face: a peg that
+                             # sank before its detection would otherwise go on to where its top leaves the ring
+                             # (25 mm with the ring held 5 mm up)
   split_weight_j_m: 1.0e-9   # not stated: lambda of eq. 5. At the uni-spiral's 1 mm and 10 mm/s with 4-5 kg
                              # effective masses, the kinetic terms are ~2e-4 J and the 1/p terms ~4e-6 J (2 %):
                              # the split follows the masses, and no arm's pitch can go to zero

@@ -60,7 +60,8 @@ def run_facts(view: RunView) -> list[str]:
         f"- this run: {campaign['trials']} trials{of_file} × {len(arms)} arms{chosen}; {progress}",
         f"- seed {campaign['seed']}, scenario `{campaign['scenario']['name']}`",
         f"- code {code.get('version')} ({commit}), mujoco {manifest.get('versions', {}).get('mujoco')}",
-        f"- {TIMES_NOTE}; success is the peg at depth within the clearance (ground truth)",
+        f"- {TIMES_NOTE}; success is ground truth, as the scene defines it (a fixed hole: the peg at depth within"
+        " the clearance)",
     ]
 
 

@@ -22,6 +22,7 @@ from pih.strategies import Outcome, Strategy, StrategyParams
 from pih.strategies.spiral_split import split_spiral
 
 MM = 1e-3
+IN_BORE_M = 2e-3  # a tip this far below the coil's face is in its bore: it can stand nowhere else there
 
 
 class LayeredSearchParams(StrategyParams):
@@ -39,6 +40,7 @@ class LayeredSearchParams(StrategyParams):
     detect_force_n: PositiveFloat = 8.0
     insert_force_n: PositiveFloat = 10.0
     insert_duration_s: PositiveFloat = 1.5
+    insert_depth_mm: PositiveFloat = 15.0
     split_weight_j_m: float = 1e-9
 
     @model_validator(mode="after")
@@ -84,20 +86,25 @@ class LayeredSearch(Strategy):
     def run(self, rig: DualArm, rng: np.random.Generator) -> Outcome:
         p = self.params
         notes = rig.notes
-        notes.update(p_motion=p.p_motion, d_mode=p.d_mode, p_found_s=None, d_found_s=None)
+        notes.update(
+            p_motion=p.p_motion, d_mode=p.d_mode, p_found_s=None, d_found_s=None, in_coil_without_d_search=False
+        )
         touched = rig.touch_down(p.press_n, max_travel_m=p.fall_through_mm * MM)
         notes["fell_in_at_start"] = not touched
+        stroke = p.insert_depth_mm * MM
         if p.p_motion != "none":
-            if touched and not rig.search(self._p_paths(rig), threshold_n=p.detect_force_n, hole="ring"):
-                return Outcome(False, f"P-phase: the spiral reached {p.max_radius_mm:g} mm without a detection")
-            notes["p_found_s"] = rig.time
-            rig.push(p.insert_force_n, p.insert_duration_s)
+            if touched:
+                if not rig.search(self._p_paths(rig), threshold_n=p.detect_force_n, hole="ring"):
+                    return Outcome(False, f"P-phase: the spiral reached {p.max_radius_mm:g} mm without a detection")
+                notes["p_found_s"] = rig.time
+            rig.push(p.insert_force_n, p.insert_duration_s, max_depth_m=stroke)
             rig.press(p.press_n)
-            touched = True  # after the push the peg stands on the coil's face (or in its bore)
+            # the compliant push may already have carried the peg into the coil's bore (2 mm past its face)
+            touched = rig.depth() < IN_BORE_M
         if p.d_mode != "none":
-            if not touched:  # the start was within the clearance: the peg went straight in
-                notes["d_found_s"] = rig.time
-                rig.push(p.insert_force_n, p.insert_duration_s)
+            if not touched:  # within the clearance at the start, or in the bore after the P-phase
+                notes["in_coil_without_d_search"] = True
+                rig.push(p.insert_force_n, p.insert_duration_s, max_depth_m=stroke)
                 return Outcome(True)
             rig.set_compliant(ASSIST, p.d_mode == "async")
             pitch, speed = p.d_pitch_mm * MM, p.d_speed_mm_s * MM
@@ -107,7 +114,7 @@ class LayeredSearch(Strategy):
             if not rig.search(paths, threshold_n=p.detect_force_n, hole="coil"):
                 return Outcome(False, f"D-phase: the spiral reached {p.max_radius_mm:g} mm without a detection")
             notes["d_found_s"] = rig.time
-            rig.push(p.insert_force_n, p.insert_duration_s)
+            rig.push(p.insert_force_n, p.insert_duration_s, max_depth_m=stroke)
         return Outcome(True)
 
     def _p_paths(self, rig: DualArm) -> dict[str, np.ndarray]:

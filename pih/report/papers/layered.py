@@ -50,6 +50,14 @@ def uni_bi_pairs(view: RunView, groups: list[tuple[str, pd.DataFrame]]) -> list[
     return [(uni, by_motion["bi"][variant]) for variant, uni in by_motion["uni"].items() if variant in by_motion["bi"]]
 
 
+SUCCESS_DEFINITION = (
+    "Success (ground truth, judged by the scene): after a P-phase alone, the peg through the ring (its tip"
+    " `through_depth_mm` below the ring's underside, within the clearance of its axis); with a D-phase, the peg in"
+    " the coil to the insertion depth within the clearance of its axis, with the ring still on it. The rows hold"
+    " `through_ring`, `ring_on_peg`, `coil_depth_mm`."
+)
+
+
 class LayeredSection(PaperSection):
     """Table I (P-phase motion, joint power), the uni/bi change in joint power, Table II (D-phase mode, failures),
     the bi split, and figures 6 (RMS joint torque and velocity) and 7 (end-effector paths)."""
@@ -71,7 +79,7 @@ class LayeredSection(PaperSection):
         for label, group in groups:
             if split := split_markdown(label, group):
                 lines += ["", *split]
-        return lines
+        return ["", SUCCESS_DEFINITION, *lines] if lines else []
 
     def figures(self, view: RunView, labels: list[str], folder: Path) -> list[Path]:
         groups = [(label, view.group(label)) for label in labels]

@@ -41,7 +41,10 @@ SPLIT_FIELDS = (  # row field, symbol, unit
     ("effective_mass_task_kg", "m_p", "kg"),
     ("effective_mass_assist_kg", "m_h", "kg"),
 )
-PAPER_SPLIT_EXAMPLE = "p_p 0.521 mm, p_h 0.479 mm, v_p 5.21 mm/s, v_h 4.79 mm/s, Δθ = π"
+PAPER_SPLIT_EXAMPLE = (
+    "p_p 0.521 mm, p_h 0.479 mm, v_p 5.21 mm/s, v_h 4.79 mm/s, Δθ = π (V-E lists {p_p, p_h, v_h, v_p, Δθ} = {0.521 mm,"
+    " 0.479 mm, 5.21 mm/s, 4.79 mm/s, π}; with v = k·p the 5.21 mm/s goes with the 0.521 mm pitch, so it is v_p)"
+)
 
 
 def signed_pct(value: float | None) -> str:
@@ -115,22 +118,28 @@ def table_i_markdown(groups: list[tuple[str, pd.DataFrame]], reference: Mapping[
     lines = [
         "### Table I (paper 002): P-phase motion and joint power",
         "",
-        "| arm | motion | success (95 % CI) | time (s) | task arm (J/s) | assist arm (J/s) | total (J/s) |",
-        "|---|---|---|---|---|---|---|",
+        "| arm | motion | success (95 % CI) | time (s) | search (s) | task arm (J/s) | assist arm (J/s) "
+        "| total (J/s) |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for label, group in groups:
         paper = reference.get(label, {})
         values = paper.get("values") or {}
         ok = ok_rows(group)
-        cells = [label, arm_mode(group, "p_motion") or "–", rate_cell(group, paper.get("success_rate")),
-                 beside(mean_success_time_s(group), paper.get("mean_time_s"))]  # fmt: skip
+        both = arm_mode(group, "d_mode") not in (None, NONE_MODE)  # Algorithm 1: the row covers both phases
+        time = beside(mean_success_time_s(group), paper.get("mean_time_s"))
+        searched = ok[column(ok, "search_s") > 0]
+        cells = [f"{label} (both phases)" if both else label, arm_mode(group, "p_motion") or "–",
+                 rate_cell(group, paper.get("success_rate")), time, _mean_cell(searched, "search_s", None)]  # fmt: skip
         cells += [_mean_cell(ok, POWER_COLUMNS[k], values.get(POWER_COLUMNS[k])) for k in (*ARMS, "total")]
         lines.append("| " + " | ".join(cells) + " |")
     lines += [
         "",
-        "Success is over the status-ok trials; time is the mean simulated seconds of the successful ones.",
-        "Joint power is the mean over the status-ok trials of an arm that searched, successes and failures alike"
-        " (a start within the clearance goes straight through, with no search).",
+        "Success is over the status-ok trials; time is the mean simulated seconds of the successful ones, from the"
+        " start (2 mm above the part) to the end of the push; search is the mean time spent spiralling, over the"
+        " trials that searched (a start within the clearance goes straight through, with no search).",
+        "Joint power is the mean over the status-ok trials of an arm that searched, successes and failures alike.",
+        "An arm marked (both phases) runs Algorithm 1 end to end: its figures cover the P- and the D-phase.",
         POWER_DEFINITION,
         *_footnote_not_ok(groups),
     ]

@@ -67,12 +67,14 @@ def arm_prefix(arm: str) -> str:
 @dataclass(frozen=True)
 class DualArmLayout:
     """What the scene tells the robot: each arm's names, the site on the part it holds, where that site
-    starts (a world site), and which parts the sampled error moves."""
+    starts (a world site), which parts the sampled error moves, and the fixed hole's face as the cell's
+    calibration knows it (a world site: how deep the peg is, from the task arm's own kinematics)."""
 
     arms: dict[str, panda.PandaNames]
     held_sites: dict[str, str]
     start_sites: dict[str, str]
     error_moves: tuple[str, ...]
+    hole_face_site: str
 
 
 class DualArmParams(RobotParams):
@@ -96,7 +98,7 @@ class DualArm(Robot):
     """The two arms' primitives, each advancing simulated time through the rig.
 
     Set-up: `place`. State the robot knows: `time`, `dt`, `held_xy`, `commanded_xy`, `lateral_force`,
-    `axial_force`, `effective_mass`. Commands: `touch_down`, `press`, `search` (per-step plane paths for
+    `axial_force`, `depth`, `effective_mass`. Commands: `touch_down`, `press`, `search` (per-step plane paths for
     either arm, until the lateral force crosses a threshold), `push`, `set_compliant`. Joint power, RMS torque
     and velocity per joint, and the last detection are the robot's measurements for the row.
     """
@@ -121,6 +123,7 @@ class DualArm(Robot):
         self.facts = rig.facts
         self.index = {a: panda.ArmIndex.resolve(m, layout.arms[a]) for a in ARMS}
         self._sites = np.array([m.site(layout.held_sites[a]).id for a in ARMS])
+        self._hole_face = m.site(layout.hole_face_site).id
         self._dofs = _compact(np.concatenate([self.index[a].dofs for a in ARMS]))
         self._qpos = _compact(np.concatenate([self.index[a].qpos for a in ARMS]))
         self._actuators = _compact(np.concatenate([self.index[a].actuators for a in ARMS]))
@@ -293,14 +296,21 @@ class DualArm(Robot):
             self.detected_offset_m = math.hypot(*self.rig.goal.offsets()[hole])
         return detected
 
-    def push(self, force_n: float, duration_s: float) -> None:
+    def depth(self) -> float:
+        """How far (m) the peg's tip is below the fixed hole's face: the cell's calibrated face height and the
+        task arm's kinematics (what the robot knows; the scene's ground truth stays the goal's)."""
+        return float(self.data.site_xpos[self._hole_face, 2] - self.data.site_xpos[self._sites[0], 2])
+
+    def push(self, force_n: float, duration_s: float, *, max_depth_m: float | None = None) -> None:
         """Compliant insertion: stop where the parts are, let the task arm comply in E_x-E_y (so a peg on the
-        bore's rim can centre itself), push it along E_z with `force_n` for `duration_s`, then stiffen again."""
+        bore's rim can centre itself), push it along E_z with `force_n` for `duration_s` (or until the tip is
+        `max_depth_m` below the fixed hole's face), then hold the height reached and stiffen again."""
         for row in range(2):
             self.target_pos[row, :2] = self.data.site_xpos[self._sites[row], :2]
         self.set_compliant(TASK, True)
         self._set_axial_force(TASK, force_n)
-        self.rig.run(math.ceil(duration_s / self.dt))
+        until = None if max_depth_m is None else (lambda: self.depth() >= max_depth_m)
+        self.rig.run(math.ceil(duration_s / self.dt), until=until)
         self.target_pos[0, :2] = self.data.site_xpos[self._sites[0], :2]
         self.set_compliant(TASK, False)
 

@@ -295,6 +295,7 @@ def build_layered(scenario: ScenarioSpec, g: LayeredParams) -> BuiltScene:
     ring_z = coil_top + (g.d_phase_ring_gap_mm if g.stage == "d_phase" else g.ring_gap_mm) * MM
     peg_z = coil_top + g.approach_gap_mm * MM if g.stage == "d_phase" else ring_z + thickness + g.approach_gap_mm * MM
     ring_xy = (0.0, 0.0) if g.stage == "d_phase" else tuple(v * MM for v in g.ring_offset_mm)
+    spec.worldbody.add_site(name="coil_face", pos=[0.0, 0.0, coil_top])  # the fixed coil, as the cell is taught
     spec.worldbody.add_site(name="start_ring", pos=[*ring_xy, ring_z])
     spec.worldbody.add_site(name="start_peg", pos=[*ring_xy, peg_z])
 
@@ -304,6 +305,7 @@ def build_layered(scenario: ScenarioSpec, g: LayeredParams) -> BuiltScene:
         held_sites={TASK: "tip", ASSIST: "ring_bottom"},
         start_sites={TASK: "start_peg", ASSIST: "start_ring"},
         error_moves=(TASK,) if g.stage != "d_phase" else (TASK, ASSIST),
+        hole_face_site="coil_face",
     )
     return BuiltScene(spec=spec, model=model, facts=layered_facts(scenario, g), goal=partial(LayeredGoal, g=g),
                       layout=layout)  # fmt: skip

@@ -111,7 +111,7 @@ def test_table_i_prints_rate_time_and_power_beside_the_paper() -> None:
     text = "\n".join(LayeredSection().markdown(p_view(), ["uni", "bi"]))
     assert "| uni | uni | 5/5 = 100.0 % [" in text and "] (paper 100.0 %) | 12.00 (paper 10.97) |" in text
     assert "| 1.10 (paper 1.13) | 0.10 (paper 0.12) | 1.20 (paper 1.25) |" in text
-    assert "| bi | bi | 4/5 = 80.0 % [" in text and "| 12.00 (paper 11.64) | 0.40 (paper 0.48) |" in text
+    assert "| bi | bi | 4/5 = 80.0 % [" in text and "| 12.00 (paper 11.64) | – | 0.40 (paper 0.48) |" in text
     assert "0.70 (paper 0.79)" in text  # bi's power is over all 5 ok trials, the failure too
     assert "Left out of every rate and mean (not status ok): bi: 1 error." in text
     assert "Σ_i |τ_i·q̇_i|" in text
