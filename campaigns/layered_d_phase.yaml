@@ -13,8 +13,8 @@ initial_error:
   position: {kind: uniform_distance, max_mm: 5.0}   # not stated for the D-phase: the P-phase's 0-5 mm (V-C)
 limits:
   time_budget_s: 30.0            # the spiral to 7 mm takes 19.2 s at 8 mm/s, plus the approach and the push
-  max_force_n: 100.0
-  max_moment_nm: 30.0
+  max_force_n: 100.0             # not stated: a collaborative arm's contact-force guard
+  max_moment_nm: 30.0            # moments about the peg's top from a 0.1 m-radius part
 trace_trials: [0]
 strategies:
   - from: layered

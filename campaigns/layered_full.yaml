@@ -12,8 +12,8 @@ initial_error:
   position: {kind: uniform_distance, max_mm: 5.0}   # paper 002, V-C
 limits:
   time_budget_s: 60.0            # both phases' spirals, approach and pushes
-  max_force_n: 100.0
-  max_moment_nm: 30.0
+  max_force_n: 100.0             # not stated: a collaborative arm's contact-force guard
+  max_moment_nm: 30.0            # moments about the peg's top from a 0.1 m-radius part
 trace_trials: [0]
 strategies:
   - layered                      # configs/strategies/layered.yaml: bi then async

@@ -9,6 +9,8 @@ geometry:
   peg_diameter_mm: 200.0         # paper 002, V-A
   peg_depth_mm: 30.0             # paper 002, V-A
   peg_mass_kg: 1.0               # not stated: a thin-walled aluminium sleeve with its grip plate, inside the 3 kg payload with the 0.73 kg hand
+  peg_edge_radius_mm: 0.5        # not stated: a machined part's edge break; rounded so the contact normal at the bore's
+                                 # rim turns smoothly (a sharp edge on a ring of boxes meets phantom walls, DESIGN.md 5)
   hole_diameter_mm: 202.0        # not stated: 1 mm radial clearance, so the capture width 2c = 2 mm is twice the 1 mm pitch
   hole_outer_diameter_mm: 500.0  # paper 002, V-A (coil and ring alike)
   hole_depth_mm: 30.0            # paper 002, V-A
@@ -39,7 +41,7 @@ robot:
                                    # the spiral, so a peg that drops into a bore sinks less than the spiral moves
                                    # before the bore's wall stops it; 2 mm/s at the 2 N touch
   posture_stiffness_nm_per_rad: 10.0  # the null-space posture task only keeps the elbow where it started
-  posture_damping_nms_per_rad: 2.0
+  posture_damping_nms_per_rad: 2.0   # with the joints' ~0.1-0.5 kg·m² inertia, a slow, over-damped null-space mode
   task_posture_rad: [0.0, 0.3, 0.0, -2.2, 0.0, 2.5, 0.0]    # IK seeds, elbow up and flange down (the Panda's reach-down
   assist_posture_rad: [0.0, 0.3, 0.0, -2.2, 0.0, 2.5, 0.0]  # pose); the null space then holds the solved start
   touch_force_n: 2.0             # gentle first contact
@@ -50,8 +52,8 @@ sensors:
     mount: task_wrist
     sample_period_s: 0.001       # the 1 kHz control loop
     noise_force_n: 0.3           # not stated: the Panda's external-force estimate is noisy at the few-tenths-of-a-newton level
-    noise_moment_nm: 0.03
+    noise_moment_nm: 0.03        # the same 0.3 N at the 0.1 m the peg's rim is from the sensor
     lowpass_hz: 30.0             # not stated: keeps a 10 ms reaction, cuts the noise about 4x
-    tare_s: 0.05
+    tare_s: 0.05                 # zeroed on 50 samples with the parts held still, before the strategy starts
 validity:
   max_penetration_fraction: 0.2  # a trial penetrating more than 0.2 mm (0.2 x 1 mm) is invalid

@@ -139,7 +139,6 @@ class DualArm(Robot):
         self._jminv3_t = self._jminv3.transpose(0, 2, 1)
         self._site_ids = [int(site) for site in self._sites]
         self._low = -self._limits
-        self._arm_of_joint = np.repeat(np.eye(2), panda.JOINTS, axis=0)  # (14, 2): sums joints per arm
         self._posture_gain = params.posture_stiffness_nm_per_rad
         self._posture_damping = params.posture_damping_nms_per_rad
         self._axial_damping = params.axial_damping_n_s_per_m
@@ -147,7 +146,8 @@ class DualArm(Robot):
         self._inverse_inertia = np.zeros((2, 6, 6))
         self._force = np.zeros((2, 6))
         self._null = np.zeros((2, 6))
-        self._inverse_speed_limits = np.diag(1.0 / self._speed_limits)  # |q̇| @ this: each joint's fraction
+        self._power_step = np.zeros(2 * panda.JOINTS)
+        self._speed_step = np.zeros(2 * panda.JOINTS)
         self._tau_posture = np.zeros(nv)
         # commands, per arm (rows: task, assist)
         self.target_pos = np.zeros((2, 3))
@@ -273,20 +273,21 @@ class DualArm(Robot):
         The detection's time, and the true offset of the peg from `hole`'s axis at that moment, are recorded
         for the row (ground truth for the failure analysis; the strategy never sees it).
         """
-        rows = [(ARMS.index(a), path) for a, path in paths.items()]
-        origins = {row: self.target_pos[row, :2].copy() for row, _ in rows}
-        steps = max(len(path) for _, path in rows)
+        steps = max(len(path) for path in paths.values())
+        plans = [(ARMS.index(arm), *self._plan(ARMS.index(arm), path, steps)) for arm, path in paths.items()]
+        target_pos, target_vel, step = self.target_pos, self.target_vel, self.rig.step
+        threshold_sq = threshold_n * threshold_n
         detected = False
         self._searching = True
         try:
             for k in range(steps):
-                for row, path in rows:
-                    i = min(k, len(path) - 1)
-                    self.target_pos[row, :2] = origins[row] + path[i]
-                    self.target_vel[row, :2] = (path[i] - path[i - 1]) / self.dt if 0 < i == k else 0.0
-                self.rig.step()
-                if self.lateral_force() >= threshold_n or (until is not None and until()):
-                    detected = self.lateral_force() >= threshold_n
+                for row, targets, velocities in plans:
+                    target_pos[row, :2] = targets[k]
+                    target_vel[row, :2] = velocities[k]
+                step()
+                reading = self.sensor.reading  # the sensor replaces its reading at each sample
+                detected = reading.item(0) ** 2 + reading.item(1) ** 2 >= threshold_sq
+                if detected or (until is not None and until()):
                     break
         finally:
             self.target_vel[:] = 0.0
@@ -295,6 +296,16 @@ class DualArm(Robot):
             self.detected_at_s = self.time
             self.detected_offset_m = math.hypot(*self.rig.goal.offsets()[hole])
         return detected
+
+    def _plan(self, row: int, path: np.ndarray, steps: int) -> tuple[np.ndarray, np.ndarray]:
+        """A path's absolute targets and velocity feed-forward, one per step for `steps` steps (the last point
+        held, at rest, past its end)."""
+        targets = np.empty((steps, 2))
+        targets[: len(path)] = self.target_pos[row, :2] + path
+        targets[len(path) :] = targets[len(path) - 1]
+        velocities = np.zeros((steps, 2))
+        velocities[1 : len(path)] = np.diff(path, axis=0) / self.dt
+        return targets, velocities
 
     def depth(self) -> float:
         """How far (m) the peg's tip is below the fixed hole's face: the cell's calibrated face height and the
@@ -320,38 +331,38 @@ class DualArm(Robot):
         """Joint power per arm, the mean of Σ_i |τ_i q̇_i| over the search (the spiral, to its detection: the
         paper's figure) and over the whole trial; RMS torque and velocity per joint over the search; torque
         saturation; the last detection. The search's figures are None in a trial that never searched."""
-        searched = self._search_s > 0
-        search = self._search_power_s / self._search_s if searched else None
-        trial = self._power_s / max(self._measured_s, 1e-12)
+        searched = self._search_steps > 0
+        search = self._search_power_sum.reshape(2, -1).sum(axis=1) / self._search_steps if searched else None
+        trial = self._power_sum.reshape(2, -1).sum(axis=1) / max(self._steps, 1)
 
         def rms(sums: np.ndarray, arm: int) -> list[float] | None:
-            return np.sqrt(sums.reshape(2, -1)[arm] / self._search_s).tolist() if searched else None
+            return np.sqrt(sums.reshape(2, -1)[arm] / self._search_steps).tolist() if searched else None
 
         return {
             "joint_power_task_w": None if search is None else float(search[0]),
             "joint_power_assist_w": None if search is None else float(search[1]),
             "joint_power_total_w": None if search is None else float(search.sum()),
-            "search_s": self._search_s,
+            "search_s": self._search_steps * self.dt,
             "trial_joint_power_task_w": float(trial[0]),
             "trial_joint_power_assist_w": float(trial[1]),
             "trial_joint_power_total_w": float(trial.sum()),
-            "rms_torque_task_nm": rms(self._tau2_s, 0),
-            "rms_torque_assist_nm": rms(self._tau2_s, 1),
-            "rms_velocity_task_rad_s": rms(self._qd2_s, 0),
-            "rms_velocity_assist_rad_s": rms(self._qd2_s, 1),
+            "rms_torque_task_nm": rms(self._tau2_sum, 0),
+            "rms_torque_assist_nm": rms(self._tau2_sum, 1),
+            "rms_velocity_task_rad_s": rms(self._qd2_sum, 0),
+            "rms_velocity_assist_rad_s": rms(self._qd2_sum, 1),
             "torque_saturated_s": self._saturated_steps * self.dt,
             "detected_at_s": self.detected_at_s,
             "detected_offset_mm": None if self.detected_offset_m is None else self.detected_offset_m / MM,
         }
 
     def _reset_measurements(self) -> None:
-        self._power_s = np.zeros(2)  # ∫ Σ|τ q̇| dt per arm, over the trial
-        self._search_power_s = np.zeros(2)  # the same over the search
-        self._tau2_s = np.zeros(2 * panda.JOINTS)  # ∫ τ² dt and ∫ q̇² dt per joint, over the search
-        self._qd2_s = np.zeros(2 * panda.JOINTS)
-        self._measured_s = 0.0
-        self._search_s = 0.0
-        self._saturated_steps = 0
+        """Zero the per-joint sums (one term a step; the step is constant, so means are sums over counts)."""
+        joints = 2 * panda.JOINTS
+        self._power_sum = np.zeros(joints)  # Σ |τ q̇| per joint, over the trial
+        self._search_power_sum = np.zeros(joints)  # the same over the search
+        self._tau2_sum = np.zeros(joints)  # Σ τ² and Σ q̇² per joint, over the search
+        self._qd2_sum = np.zeros(joints)
+        self._steps = self._search_steps = self._saturated_steps = 0
 
     # ------------------------------------------------------------------ the control law
 
@@ -411,17 +422,17 @@ class DualArm(Robot):
     def _measure(self, tau: np.ndarray, qd: np.ndarray, *, saturated: bool) -> None:
         """Accumulate one step of joint power (and, while searching, squared torque and velocity); stop on a
         joint over its speed limit."""
-        dt = self.dt
-        power = np.abs(tau * qd) @ self._arm_of_joint * dt
-        self._power_s += power
-        self._measured_s += dt
+        power = np.multiply(tau, qd, out=self._power_step)
+        np.abs(power, out=power)
+        self._power_sum += power
+        self._steps += 1
         self._saturated_steps += saturated
         if self._searching:
-            self._search_power_s += power
-            self._tau2_s += tau * tau * dt
-            self._qd2_s += qd * qd * dt
-            self._search_s += dt
-        if (np.abs(qd) @ self._inverse_speed_limits).max() > 1.0:
+            self._search_power_sum += power
+            self._tau2_sum += tau * tau
+            self._qd2_sum += qd * qd
+            self._search_steps += 1
+        if np.greater(np.abs(qd, out=self._speed_step), self._speed_limits).any():
             joint = int(np.argmax(np.abs(qd) / self._speed_limits))
             raise SafetyStop(
                 f"{ARMS[joint // 7]} arm joint {joint % 7 + 1} at {abs(qd[joint]):.2f} rad/s, over its "
