@@ -247,9 +247,9 @@ def build_layered(scenario: ScenarioSpec, g: LayeredParams) -> BuiltScene:
     coil = spec.worldbody.add_body(name="coil")
     lip_r = hole_r + LIP_WIDTH_M
     coil_bottom = coil_top - g.hole_depth_mm * MM
-    add_box_ring(coil, prefix="coil", inner_r=hole_r, outer_r=lip_r, z_bottom=coil_bottom,
+    add_box_ring(coil, prefix="coil", inner_r=hole_r, width=LIP_WIDTH_M, z_bottom=coil_bottom,
                  thickness=g.hole_depth_mm * MM, boxes=boxes, configure=contact(COIL_BIT))  # fmt: skip
-    add_box_ring(coil, prefix="coil_body", inner_r=lip_r, outer_r=outer_r, z_bottom=coil_bottom,
+    add_box_ring(coil, prefix="coil_body", inner_r=lip_r, width=outer_r - lip_r, z_bottom=coil_bottom,
                  thickness=g.hole_depth_mm * MM, boxes=boxes, configure=_no_contact)  # fmt: skip
     floor = coil.add_geom(name="coil_floor", type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[hole_r, 0.005, 0],
                           pos=[0, 0, coil_top - g.hole_depth_mm * MM - 0.005])  # fmt: skip
@@ -286,9 +286,9 @@ def build_layered(scenario: ScenarioSpec, g: LayeredParams) -> BuiltScene:
         _no_contact(box)
         box.mass = g.ring_mass_kg * (1 - lip_area / area) / boxes
 
-    add_box_ring(ring, prefix="ring", inner_r=hole_r, outer_r=lip_r, z_bottom=0.0, thickness=thickness, boxes=boxes,
+    add_box_ring(ring, prefix="ring", inner_r=hole_r, width=LIP_WIDTH_M, z_bottom=0.0, thickness=thickness, boxes=boxes,
                  configure=lip_box)  # fmt: skip
-    add_box_ring(ring, prefix="ring_body", inner_r=lip_r, outer_r=outer_r, z_bottom=0.0, thickness=thickness,
+    add_box_ring(ring, prefix="ring_body", inner_r=lip_r, width=outer_r - lip_r, z_bottom=0.0, thickness=thickness,
                  boxes=boxes, configure=body_box)  # fmt: skip
     ring.add_site(name="ring_bottom")
 

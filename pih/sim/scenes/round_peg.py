@@ -13,7 +13,7 @@ from pih.config import PhysicsSpec, ScenarioSpec, Strict
 from pih.sim.physics import apply_options, set_contact
 from pih.sim.robots import carriage
 from pih.sim.scenes import BuiltScene, Scene, SceneFacts
-from pih.sim.scenes.rings import boxes_for_polygon_error, polygon_error
+from pih.sim.scenes.rings import add_box_ring, boxes_for_polygon_error, polygon_error
 from pih.sim.sensors import mount_sensors
 
 MM = 1e-3
@@ -139,29 +139,27 @@ def add_plate(
     """
     half_radial = g.ring_width_mm * MM / 2
     outer_r = hole_r + 2 * half_radial
-    half_tangential = outer_r * math.tan(math.pi / boxes)  # overlap at the outer corners
     half_thick = g.plate_thickness_mm * MM / 2
     plate = spec.worldbody.add_body(name="plate")
 
-    def add_box(name: str, centre: tuple[float, float], half: tuple[float, float], angle: float) -> None:
-        geom = plate.add_geom(
-            name=name,
-            type=mujoco.mjtGeom.mjGEOM_BOX,
-            size=[half[0], half[1], half_thick],
-            pos=[centre[0], centre[1], -half_thick],
-            quat=[math.cos(angle / 2), 0, 0, math.sin(angle / 2)],
-        )
+    def configure(geom: mujoco.MjsGeom) -> None:
         if contact is None:
             set_contact(geom, physics, friction=g.friction, margin_m=margin)
         else:
             contact(geom, margin)
 
-    for i in range(boxes):
-        angle = 2 * math.pi * i / boxes
-        centre = hole_r + half_radial
-        box = ((centre * math.cos(angle), centre * math.sin(angle)), (half_radial, half_tangential), angle)
-        if slot is None or not _overlaps_slot(*box, slot):
-            add_box(f"ring_{i}", *box)
+    def add_box(name: str, centre: tuple[float, float], half: tuple[float, float], angle: float) -> None:
+        configure(plate.add_geom(
+            name=name,
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[half[0], half[1], half_thick],
+            pos=[centre[0], centre[1], -half_thick],
+            quat=[math.cos(angle / 2), 0, 0, math.sin(angle / 2)],
+        ))  # fmt: skip
+
+    add_box_ring(plate, prefix="ring", inner_r=hole_r, width=2 * half_radial, z_bottom=-2 * half_thick,
+                 thickness=2 * half_thick, boxes=boxes, configure=configure,
+                 keep=None if slot is None else lambda box: not _overlaps_slot(*box, slot))  # fmt: skip
     if slot is not None:
         # walls: their inner faces are the slot's sides, starting where those sides meet the bore
         wall_from = math.sqrt(hole_r**2 - slot.half_width_m**2)
