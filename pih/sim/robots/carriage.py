@@ -153,10 +153,7 @@ class Carriage(Robot):
 
     def __init__(self, rig: Rig, params: CarriageParams, sensors: dict[str, Sensor]) -> None:
         super().__init__(rig, params, sensors)
-        sensor = sensors[params.wrench_sensor]
-        if not isinstance(sensor, WrenchSensor):
-            raise TypeError(f"the carriage reads a wrench sensor, and {params.wrench_sensor!r} is {sensor.name!r}")
-        self.sensor = sensor
+        self.sensor = WrenchSensor.named(sensors, params.wrench_sensor, reader="the carriage")
         self.model, self.data = rig.model, rig.data
         self.facts = rig.facts
         self.dt = rig.dt

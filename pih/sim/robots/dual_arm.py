@@ -109,9 +109,7 @@ class DualArm(Robot):
 
     def __init__(self, rig: Rig, params: DualArmParams, sensors: dict[str, Sensor]) -> None:
         super().__init__(rig, params, sensors)
-        sensor = sensors[params.wrench_sensor]
-        if not isinstance(sensor, WrenchSensor):
-            raise TypeError(f"the task arm reads a wrench sensor, and {params.wrench_sensor!r} is {sensor.name!r}")
+        sensor = WrenchSensor.named(sensors, params.wrench_sensor, reader="the task arm")
         layout = rig.layout
         if not isinstance(layout, DualArmLayout):
             raise TypeError("the dual-arm robot needs a scene that lays out two arms (a DualArmLayout)")

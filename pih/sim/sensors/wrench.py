@@ -51,6 +51,14 @@ class WrenchSensor(Sensor):
             spec.add_sensor(name=f"{name}_{suffix}", type=kind, objtype=mujoco.mjtObj.mjOBJ_SITE,
                             objname=site_name(name))  # fmt: skip
 
+    @classmethod
+    def named(cls, sensors: dict[str, Sensor], name: str, *, reader: str) -> WrenchSensor:
+        """The trial's sensor `name`, which `reader` (a robot) reads as a wrench: refused if it is another kind."""
+        sensor = sensors[name]
+        if not isinstance(sensor, cls):
+            raise TypeError(f"{reader} reads a wrench sensor, and {name!r} is {sensor.name!r}")
+        return sensor
+
     def __init__(self, model: mujoco.MjModel, *, name: str, params: WrenchParams, rng: np.random.Generator) -> None:
         self.sensor_name = name
         timestep_s = model.opt.timestep
