@@ -16,7 +16,7 @@ from pih.run.plan import plan
 from pih.run.runner import run_campaign
 from pih.sim.rig import Rig
 from pih.store import RunDirectory
-from pih.trial import TrialTask, run_trial, scene_for
+from pih.trial import TrialTask, open_rig, run_trial, scene_for
 
 
 class RecordingRig(Rig):
@@ -118,9 +118,44 @@ def _is_dual_arm(spec: CampaignSpec) -> bool:
     return spec.scenario.robot.kind == "dual_arm"
 
 
+FRAMES_TIMED = 20
+
+
+def camera_lines(spec: CampaignSpec, task: TrialTask) -> Iterator[str]:
+    """Render time per frame of each camera sensor, and inference time per frame of each learned segmentation
+    net the campaign's strategies name (after one warm frame each)."""
+    from pih.sim.robots.carriage import Carriage
+    from pih.sim.sensors.camera import Camera
+
+    cameras = [name for name, sensor in spec.scenario.sensors.items() if sensor.kind == Camera.name]
+    if not cameras:
+        return
+    rig, robot = open_rig(spec.scenario, limits=task.limits, seed=task.seed, label="bench")
+    if "light" in task.initial_error:
+        rig.set_light(str(task.initial_error["light"]))
+    robot.place(task.initial_error)
+    assert isinstance(robot, Carriage)
+    for name in cameras:
+        sensor = robot.cameras[name]
+        sensor.capture(rig.data, time_s=0.0)
+        start = time.perf_counter()
+        for _ in range(FRAMES_TIMED):
+            sensor.capture(rig.data, time_s=0.0)
+        seconds = (time.perf_counter() - start) / FRAMES_TIMED
+        yield f"render {name} ({sensor.params.width}x{sensor.params.height}): {seconds * 1e3:.1f} ms per frame"
+    nets = sorted({s.params["segmentation"] for s in spec.strategies if s.params.get("segmentation")})
+    for path in nets:
+        from pih.vision import segnet
+
+        model, _ = segnet.load(Path(path))
+        yield f"segmentation inference ({Path(path).name}): {segnet.time_per_frame(model) * 1e3:.1f} ms per frame"
+
+
 def bench_campaign(spec: CampaignSpec, *, jobs: int) -> Iterator[str]:
-    """Lines of the report: real-time factor on one core, overhead over raw stepping, --jobs scaling."""
+    """Lines of the report: real-time factor on one core, overhead over raw stepping, --jobs scaling, and for a
+    scene with cameras the render and inference time per frame."""
     tasks = [replace(task, trace=False) for task in plan(spec)]  # the trial's own speed; traces cost extra
+    yield from camera_lines(spec, tasks[0])
     run_trial(tasks[0])  # warm: build the scene, import everything
     sim = wall = raw = control = 0.0
     reproduced = 0

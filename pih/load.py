@@ -14,6 +14,7 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Any, TypeVar
 
+import yaml
 from pydantic import BaseModel, ValidationError
 
 from pih.config import CampaignSpec, InitialErrorSpec, ModelFile, RobotSpec, ScenarioSpec, SensorSpec, StrategySpec
@@ -60,6 +61,16 @@ def load_spec(
     path = Path(path)
     project = project_of(path, configs=configs, models=models)
     return _Checker(load_document(path, project, **overrides), project, warnings).check(model)
+
+
+def training_kind(path: str | Path) -> str:
+    """The `kind:` a training file names (`segmentation`), or `classifiers` when it names none (the SVMs)."""
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError):
+        return "classifiers"  # load_spec reports what is wrong with the file
+    kind = data.get("kind") if isinstance(data, dict) else None
+    return kind if isinstance(kind, str) else "classifiers"
 
 
 def campaign_from_manifest(manifest: dict[str, Any], *, source: str) -> CampaignSpec:
@@ -188,6 +199,20 @@ class _Checker:
                 f"to apply a tilt (got {error.orientation.model_dump()}); scenes with a wrist: "
                 f"{', '.join(_scenes_with({'tilt'})) or 'none'}"
             )
+        if error.deflection is not None and "turn" not in scene.features:
+            raise InputError(
+                f"{self.doc.locate(at)}: {key_path(at)}.deflection: scene {scene.name!r} has no sixth joint to turn "
+                f"the peg off registration; scenes with one: {', '.join(_scenes_with({'turn'})) or 'none'}"
+            )
+        if error.light is not None:
+            known = scene.light_conditions(scenario)
+            unknown = [name for name in error.light.conditions if name not in known]
+            if unknown:
+                raise InputError(
+                    f"{self.doc.locate((*at, 'light'))}: {key_path(at)}.light.conditions: "
+                    f"{', '.join(map(repr, unknown))} not among scenario {scenario.name!r}'s light conditions "
+                    f"({', '.join(sorted(known)) or 'none'})"
+                )
 
     def strategy(self, strategy: StrategySpec, at: tuple[Any, ...]) -> StrategySpec:
         cls = self._plugin(STRATEGIES, strategy.name, (*at, "name"))

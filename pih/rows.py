@@ -23,6 +23,19 @@ def is_reserved(field: str) -> bool:
     return field in RESERVED_FIELDS or field.startswith(RESERVED_PREFIXES)
 
 
+def json_value(value: Any) -> Any:
+    """`value` as JSON holds it: numpy scalars and arrays (what a strategy's arithmetic leaves) become Python
+    numbers, booleans and lists; anything JSON cannot hold raises TypeError."""
+    import numpy as np
+
+    def convert(item: Any) -> Any:
+        if isinstance(item, np.generic | np.ndarray):
+            return item.tolist()
+        raise TypeError(f"{type(item).__name__} is not a JSON value")
+
+    return json.loads(json.dumps(value, default=convert, allow_nan=True))
+
+
 def row_key(row: Row) -> tuple[int, str]:
     """What identifies a row in its run: the trial index and the strategy label."""
     return int(row["trial"]), str(row["strategy"])

@@ -9,13 +9,15 @@ import numpy as np
 from pih.config import AzimuthSweep, Fixed, InitialErrorSpec, Normal, UniformDisc, UniformDistance, UniformSquare
 
 
-def sample_initial_error(spec: InitialErrorSpec, rng: np.random.Generator, trial: int = 0) -> dict[str, float]:
-    """Peg-axis offset from the hole axis (mm) and, if asked, the tilt of the peg axis (degrees).
+def sample_initial_error(spec: InitialErrorSpec, rng: np.random.Generator, trial: int = 0) -> dict[str, float | str]:
+    """Peg-axis offset from the hole axis (mm) and, if asked, the tilt of the peg axis (degrees), the key's
+    deflection off its keyway (degrees) and the cameras' light condition (a name). Drawn in that order, so
+    a campaign without the later ones keeps the starts it always had.
 
     `trial` only matters to a sweep, which is not random: trial i takes the sweep's i-th setting.
     """
     x, y = _sample_position(spec.position, rng)
-    error = {
+    error: dict[str, float | str] = {
         "x_mm": x,
         "y_mm": y,
         "distance_mm": math.hypot(x, y),
@@ -29,6 +31,10 @@ def sample_initial_error(spec: InitialErrorSpec, rng: np.random.Generator, trial
     elif orientation is not None:
         error["tilt_azimuth_deg"] = float(rng.uniform(0.0, 360.0))
         error["tilt_deg"] = float(rng.uniform(0.0, orientation.max_deg))
+    if spec.deflection is not None:
+        error["deflection_deg"] = float(rng.uniform(spec.deflection.min_deg, spec.deflection.max_deg))
+    if spec.light is not None:
+        error["light"] = spec.light.conditions[int(rng.integers(len(spec.light.conditions)))]
     return error
 
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from pih.config import LimitsSpec, ScenarioSpec, StrategySpec, spec_hash
-from pih.rows import Row, is_reserved
+from pih.rows import Row, is_reserved, json_value
 from pih.seeding import sensor_rng, strategy_rng
 from pih.sim.rig import InvalidSimulation, Rig, TrialStop
 from pih.sim.robots import ROBOTS, Robot
@@ -31,7 +31,7 @@ class TrialTask:
     trial: int
     seed: int
     strategy: StrategySpec
-    initial_error: dict[str, float]
+    initial_error: dict[str, float | str]
     scenario: ScenarioSpec
     limits: LimitsSpec
     trace: bool = False
@@ -105,6 +105,9 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
     try:
         rig, robot = open_rig(task.scenario, limits=task.limits, seed=task.seed, label=label, trace=trace,
                               rig_class=rig_class)  # fmt: skip
+        light = task.initial_error.get("light")
+        if light is not None:
+            rig.set_light(str(light))
         robot.place(task.initial_error)
         strategy = STRATEGIES.get(task.strategy.name).from_dict(task.strategy.params)
         outcome = strategy.run(robot, strategy_rng(task.seed, label))
@@ -130,7 +133,12 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
             "trial machinery writes (success and the physics are ground truth); give the strategy's own fields "
             "names of their own"
         )
-    row.update({k: v for k, v in own.items() if k not in claimed})
+    for key in [k for k in own if k not in claimed]:
+        try:
+            row[key] = json_value(own[key])
+        except TypeError as exc:
+            status, success = "error", False
+            reason = f"strategy {task.strategy.name!r} wrote the row field {key!r} as a value JSON cannot hold ({exc})"
     row.update(status=status, success=bool(success and status == "ok"), reason=reason)
     row.update(measured)
     row.update(truth)
@@ -138,4 +146,9 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
     artifacts = []
     if trace and rig is not None and rig.trace is not None:
         artifacts.append(Artifact("traces", trace_name(task.trial, label), rig.trace.to_csv()))
+        if rig.frames:
+            from pih.vision.annotate import annotated_png  # matplotlib: only for trials that took frames
+        for index, (frame, truth) in enumerate(rig.frames):
+            name = f"{trace_name(task.trial, label).removesuffix('.csv')}-{index:02d}-{frame.camera}.png"
+            artifacts.append(Artifact("images", name, annotated_png(frame, truth)))
     return TrialResult(row, artifacts)

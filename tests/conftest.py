@@ -85,6 +85,43 @@ def tiny_models(tmp_path_factory: pytest.TempPathFactory):
 
 TRAINING_PROGRESS: list[tuple[str, int, int]] = []  # what the tiny training reported, for its test
 
+SQUARE_START = {  # the square stage's start: on the axis, the key turned off the keyway, a drawn light
+    "position": {"kind": "fixed"},
+    "deflection": {"kind": "uniform_deflection", "min_deg": 1.0, "max_deg": 90.0},
+    "light": {"kind": "choice", "conditions": ["normal", "low", "intense", "relatively_strong", "relatively_low"]},
+}
+TINY_SEGMENTATION = {
+    "kind": "segmentation",
+    "name": "tiny_segnet",
+    "seed": 3,
+    "scenario": "keyed_60mm_square",
+    "out": "unused",
+    "frames": {"train_images": 6, "test_images": 4, "cameras": {"end_camera": "key", "bottom_camera": "aperture"},
+               "lights": ["normal", "low", "intense"]},
+    "net": {"channels": [4, 8]},
+    "training": {"epochs": 1},
+}  # fmt: skip
+
+
+@pytest.fixture(scope="session")
+def tiny_segnet(tmp_path_factory: pytest.TempPathFactory):
+    """The square stage's segmentation net trained on 6 rendered frames for one epoch (about 15 s on 2 cores);
+    None without the vision extra."""
+    import importlib.util
+    import os
+
+    if any(importlib.util.find_spec(m) is None for m in ("cv2", "jax", "equinox", "optax")):
+        return None
+    from pih.learn.segmentation import SegmentationTrainingSpec, train_segmentation
+    from pih.load import load_spec
+
+    os.environ["PIH_CONFIGS"] = str(REPO / "configs")
+    folder = tmp_path_factory.mktemp("tiny_segnet")
+    path = folder / "tiny_segnet.yaml"
+    path.write_text(yaml.safe_dump(TINY_SEGMENTATION))
+    spec = load_spec(path, SegmentationTrainingSpec)
+    return spec, train_segmentation(spec, out=folder, source=str(path))
+
 
 def open_carriage(scenario, *, budget_s: float = 10.0, seed: int = 0, label: str = "test"):
     """A fresh rig and carriage on `scenario` (the path every trial takes), for physics tests."""
@@ -95,12 +132,13 @@ def open_carriage(scenario, *, budget_s: float = 10.0, seed: int = 0, label: str
 
 
 def without_noise(scenario):
-    """The scenario with its wrist sensor's noise and bias switched off (its filter kept)."""
+    """The scenario with its wrist sensor's noise and bias switched off (its filter kept), other sensors as they are."""
     wrist = scenario.sensors["wrist"]
     quiet = {**wrist.params, "noise_force_n": 0.0, "noise_moment_nm": 0.0}
     from pih.config import SensorSpec
 
-    return scenario.model_copy(update={"sensors": {"wrist": SensorSpec(kind=wrist.kind, **quiet)}})
+    sensors = {**scenario.sensors, "wrist": SensorSpec(kind=wrist.kind, **quiet)}
+    return scenario.model_copy(update={"sensors": sensors})
 
 
 def interruptible() -> None:

@@ -156,3 +156,28 @@ def test_layered_campaigns_run_end_to_end_at_two_trials(tmp_path, name: str, lab
     assert all(table in report for table in tables)
     names = {p.name for p in out.glob("*.png")}
     assert "fig6-rms-joints.png" in names and {f"fig7-paths-{label}.png" for label in labels} <= names
+
+
+def test_huang_square_runs_end_to_end_at_two_trials(tmp_path, tiny_segnet) -> None:
+    if tiny_segnet is None:
+        pytest.skip("the vision extra is not installed")
+    _, net = tiny_segnet
+    models = tmp_path / "models"
+    (models / "huang_square").mkdir(parents=True)
+    for source in (net.path, net.path.with_suffix(".json")):  # the session's tiny net, where the campaign looks
+        (models / "huang_square" / source.name.replace(net.path.stem, "segnet")).write_bytes(source.read_bytes())
+    out = tmp_path / "run"
+    args = ["run", "campaign", str(REPO / "campaigns" / "huang_square.yaml"), "--trials", "2", "--out", str(out)]
+    result = CliRunner().invoke(app, [*args, "--jobs", "2", "--models", str(models)])
+    assert result.exit_code == 0, result.output
+    rows = pd.read_json(out / "trials.jsonl", lines=True)
+    assert (rows["status"] != "error").all(), rows["reason"].tolist()
+    summary = pd.read_csv(out / "summary.csv")
+    assert summary["strategy"].tolist() == [
+        "Dual monocular vision (ISSbDL)", "Dual monocular vision (morphology)", "Blind search",
+    ]  # fmt: skip
+    report = (out / "report.md").read_text()
+    assert "### Table 3: square hole finding" in report and "### Table 1: key-corner error" in report
+    images = sorted(p.name for p in (out / "images").glob("*.png"))
+    assert any("end_camera" in name for name in images) and any("bottom_camera" in name for name in images)
+    assert {f"fig10b-turn-trial-0-{slug}.png" for slug in ("Blind_search",)} <= {p.name for p in out.glob("*.png")}

@@ -9,15 +9,23 @@ import typer
 
 from pih.cli.common import ConfigsOption, ModelsOption, exit_codes, stderr, stdout
 
-STAGES = {"samples": "F/T samples", "ga": "GA generations", "pso": "PSO iterations", "grid": "grid points"}
+STAGES = {
+    "samples": "F/T samples",
+    "ga": "GA generations",
+    "pso": "PSO iterations",
+    "grid": "grid points",
+    "frames": "training frames",
+    "test frames": "held-out frames",
+    "epochs": "epochs",
+}
 
 
 def _pct(value: float | None) -> str:
     return "–" if value is None else f"{100 * value:.2f} %"
 
 
-def _num(value: float | None) -> str:
-    return "–" if value is None else f"{value:.2f}"
+def _num(value: float | None, digits: int = 2) -> str:
+    return "–" if value is None else f"{value:.{digits}f}"
 
 
 @exit_codes
@@ -33,23 +41,24 @@ def train(
     configs: ConfigsOption = None,
     models: ModelsOption = None,
 ) -> None:
-    """Collect the F/T dataset in simulation and train the GA-, PSO- and grid-tuned SVM classifiers.
+    """Train what a training file describes: the F/T dataset and the GA-, PSO- and grid-tuned SVM classifiers
+    (paper 000, circular stage), or, with `kind: segmentation`, rendered frames and the segmentation net
+    (square stage; needs the vision extra).
 
-    Deterministic from the file's seed. Writes dataset.csv and <method>_svm.joblib with a .json card each,
-    into the file's `out` folder inside the models folder (--models, $PIH_MODELS, else the project's models/).
+    Deterministic from the file's seed. Writes dataset.csv and <method>_svm.joblib with a .json card each, or
+    segnet.eqx and its card, into the file's `out` folder inside the models folder (--models, $PIH_MODELS,
+    else the project's models/).
 
     Example: pih train configs/training/huang_circular.yaml
     """
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-    from rich.table import Table
-    from rich.text import Text
 
     from pih.learn.config import TrainingSpec
-    from pih.learn.train import comparison, train_models
-    from pih.load import load_spec, project_of
-    from pih.run.executors import default_jobs
+    from pih.learn.segmentation import SegmentationTrainingSpec
+    from pih.load import load_spec, project_of, training_kind
 
-    spec = load_spec(path, TrainingSpec, configs=configs, models=models)
+    segmentation = training_kind(path) == "segmentation"
+    spec = load_spec(path, SegmentationTrainingSpec if segmentation else TrainingSpec, configs=configs, models=models)
     target = out or project_of(path, configs=configs, models=models).model_path(spec.out)
     progress = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
                         console=stderr)  # fmt: skip
@@ -62,8 +71,42 @@ def train(
             bars[stage] = progress.add_task(STAGES.get(stage, stage), total=total)
         progress.update(bars[stage], completed=done, total=total)
 
+    if segmentation:
+        _train_segmentation(spec, target, str(path), progress, on_progress, bars)
+        return
+    _train_classifiers(spec, target, str(path), jobs, progress, on_progress, bars)
+
+
+def _train_segmentation(spec, target, source, progress, on_progress, bars) -> None:
+    from rich.table import Table
+    from rich.text import Text
+
+    from pih.learn.segmentation import train_segmentation
+
     with progress:
-        _, trained = train_models(spec, out=target, jobs=jobs or default_jobs(), source=str(path),
+        net = train_segmentation(spec, out=target, source=source, progress=on_progress)
+        for bar in bars.values():
+            progress.update(bar, completed=progress.tasks[bar].total)
+    card = net.card
+    table = Table(title=f"{spec.name}: segmentation net", title_justify="left")
+    for column in ("held-out loss", "held-out mean IoU", "paper loss", "paper mean IoU", "frames", "train s"):
+        table.add_column(column, justify="right")
+    table.add_row(*(Text(c) for c in (_num(card["test_loss"], 3), _num(card["test_mean_iou"], 3),
+                                       _num(spec.reference.loss, 3), _num(spec.reference.mean_iou, 3),
+                                       str(card["dataset"]["train_images"]), f"{card['train_s']:.0f}")))  # fmt: skip
+    stdout.print(table)
+    typer.echo(str(net.path))
+
+
+def _train_classifiers(spec, target, source, jobs, progress, on_progress, bars) -> None:
+    from rich.table import Table
+    from rich.text import Text
+
+    from pih.learn.train import comparison, train_models
+    from pih.run.executors import default_jobs
+
+    with progress:
+        _, trained = train_models(spec, out=target, jobs=jobs or default_jobs(), source=source,
                                   progress=on_progress)  # fmt: skip
         for bar in bars.values():
             progress.update(bar, completed=progress.tasks[bar].total)

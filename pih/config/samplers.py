@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal, Union
 
-from pydantic import Field, PositiveFloat
+from pydantic import Field, PositiveFloat, model_validator
 
 from pih.config.base import Strict
 
@@ -65,9 +65,42 @@ class AzimuthSweep(Strict):
 
 PositionSampler = Union[UniformDisc, UniformDistance, UniformSquare, Normal, Fixed]  # noqa: UP007
 PositionError = Annotated[PositionSampler, Field(discriminator="kind")]
+
+
+class UniformDeflection(Strict):
+    """The key's turn off the keyway (counterclockwise seen from above), uniform in [min_deg, max_deg]."""
+
+    kind: Literal["uniform_deflection"]
+    min_deg: Annotated[float, Field(ge=-180, le=180)]
+    max_deg: Annotated[float, Field(ge=-180, le=180)]
+
+    @model_validator(mode="after")
+    def _ordered(self) -> UniformDeflection:
+        if self.max_deg < self.min_deg:
+            raise ValueError(f"max_deg ({self.max_deg}) is below min_deg ({self.min_deg})")
+        return self
+
+
+class LightChoice(Strict):
+    """The light condition the cameras see a trial under: one of `conditions`, each equally likely."""
+
+    kind: Literal["choice"]
+    conditions: Annotated[list[str], Field(min_length=1)]
+
+
 OrientationError = Annotated[Union[OrientationCone, AzimuthSweep], Field(discriminator="kind")]  # noqa: UP007
 UNION_TAGS = frozenset(
-    {"uniform_disc", "uniform_distance", "uniform_square", "normal", "fixed", "cone", "azimuth_sweep"}
+    {
+        "uniform_disc",
+        "uniform_distance",
+        "uniform_square",
+        "normal",
+        "fixed",
+        "cone",
+        "azimuth_sweep",
+        "uniform_deflection",
+        "choice",
+    }
 )
 
 
@@ -76,3 +109,5 @@ class InitialErrorSpec(Strict):
 
     position: PositionError
     orientation: OrientationError | None = None
+    deflection: UniformDeflection | None = None  # a sixth joint's turn off registration (keyed square stage)
+    light: LightChoice | None = None  # the cameras' light condition

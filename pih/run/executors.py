@@ -8,6 +8,7 @@ handles it and stops the pool). A distributed engine needs only the same two met
 from __future__ import annotations
 
 import concurrent.futures as cf
+import multiprocessing
 import os
 import signal
 from abc import ABC, abstractmethod
@@ -47,13 +48,19 @@ def _ignore_sigint() -> None:
 
 
 class ProcessPoolExecutor(Executor):
-    """`jobs` worker processes on this machine."""
+    """`jobs` worker processes on this machine.
+
+    Workers come from a fork server, never from a fork of the parent: a parent that has started threads
+    (jax's thread pools, an OpenGL context for cameras) forks children that can deadlock on a lock some
+    thread held. The fork server is a fresh process, so each worker imports what its trials need itself.
+    """
 
     name = "process"
 
     def __init__(self, jobs: int) -> None:
         super().__init__(jobs)
-        self._pool = cf.ProcessPoolExecutor(max_workers=jobs, initializer=_ignore_sigint)
+        context = multiprocessing.get_context("forkserver")
+        self._pool = cf.ProcessPoolExecutor(max_workers=jobs, initializer=_ignore_sigint, mp_context=context)
 
     def map_unordered(self, fn: Callable[[Any], Any], tasks: Iterable[Any]) -> Iterator[Any]:
         futures = [self._pool.submit(fn, task) for task in tasks]

@@ -13,6 +13,7 @@ from abc import ABC, abstractmethod
 from typing import Any
 
 import mujoco
+import numpy as np
 
 from pih.sim.facts import SceneFacts
 
@@ -49,6 +50,10 @@ class Goal(ABC):
 
     def extra_fields(self) -> dict[str, Any]:
         """Ground-truth row fields beyond the common ones (reserved: no strategy may write them)."""
+        return {}
+
+    def landmarks(self) -> dict[str, np.ndarray]:
+        """True positions (world, m) of the features a camera strategy looks for, drawn on saved frames."""
         return {}
 
 

@@ -43,7 +43,7 @@ class InvalidSimulation(Exception):
 
 @dataclass
 class Trace:
-    """Time series, one row per sample of the rig's first sensor: time, then each source's columns."""
+    """Time series, one row per sample of the rig's most frequent sensor: time, then each source's columns."""
 
     columns: list[str] = field(default_factory=lambda: ["t_s"])
     rows: list[list[float]] = field(default_factory=list)
@@ -75,15 +75,19 @@ class Rig:
         self.data = mujoco.MjData(self.model)
         self.facts = scene.facts
         self.layout = scene.layout  # what the scene tells its robot kind about placing itself
+        self.lighting = scene.lighting
         self.dt = self.model.opt.timestep
         self.limits = limits
         self.sensors = sensors
         self.notes: dict[str, Any] = {}  # a strategy's running notes: they reach the row even if a stop ends it
         self.trace = Trace() if trace else None
         self._trace_sources: list[TraceSource] = []
+        self.frames: list[tuple[Any, dict[str, np.ndarray]]] = []  # every captured frame, with the true landmarks
         self._schedule = [(s.every, s) for s in sensors.values()]
         self._check_every = math.gcd(*(s.every for s in sensors.values())) or 1  # steps between state checks
-        self._clock = next(iter(sensors.values()), None)  # trace rows follow the first sensor's samples
+        # trace rows follow the samples of the most frequent sensor (the first of those): a camera, read on
+        # demand, never clocks them, wherever a manifest's (sorted) sensors put it
+        self._clock = min(sensors.values(), key=lambda s: s.every, default=None)
         self._controls: list[Callable[[], None]] = []
         self._split = False  # hooks run between mj_step1 and mj_step2 (on the current state's kinematics)
         self._mj_step = mujoco.mj_step  # an instrumented rig (pih bench) wraps these
@@ -119,6 +123,32 @@ class Rig:
     def remove_control(self, hook: Callable[[], None]) -> None:
         if hook in self._controls:
             self._controls.remove(hook)
+
+    def set_light(self, name: str) -> None:
+        """Put every sensor that renders under the scene's light condition `name`."""
+        if name not in self.lighting:
+            known = ", ".join(sorted(self.lighting)) or "none"
+            raise ValueError(f"light condition {name!r} is not one of the scene's ({known})")
+        for sensor in self.sensors.values():
+            sensor.set_lighting(name, self.lighting[name])
+
+    def record_frame(self, frame: Any) -> None:
+        """Keep a captured frame (a `sensors.camera.Frame`) with where the scene's landmarks truly were when it
+        was taken: ground truth for the row's corner errors and the saved image, never handed to a strategy."""
+        if self._armed:
+            self.frames.append((frame, self.goal.landmarks()))
+
+    def corner_errors(self) -> dict[str, float]:
+        """For each landmark a strategy marked (its first mark of that name): how far (mm, in the plane of the
+        true landmark) the marked pixel's ray lands from it. Ground truth: `<name>_corner_error_mm`."""
+        errors: dict[str, float] = {}
+        for frame, truth in self.frames:
+            for mark in frame.marks:
+                if mark.label in truth and f"{mark.label.lower()}_corner_error_mm" not in errors:
+                    point = truth[mark.label]
+                    found = frame.model.to_plane(mark.points_px[:1], float(point[2]))[0]
+                    errors[f"{mark.label.lower()}_corner_error_mm"] = float(np.hypot(*(found[:2] - point[:2]))) / 1e-3
+        return errors
 
     def add_trace(self, columns: Sequence[str], values: TraceSource) -> None:
         """Add columns to the trace, filled by `values()` at each trace row."""
@@ -265,4 +295,5 @@ class Rig:
             "max_force_n": self.max_force_n,
             "max_moment_nm": self.max_moment_nm,
             **self.goal.extra_fields(),
+            **self.corner_errors(),
         }

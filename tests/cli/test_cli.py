@@ -211,3 +211,54 @@ def test_ctrl_c_during_start_up_is_a_clean_exit(write_campaign, tmp_path: Path) 
         _, stderr = process.communicate(timeout=60)
         assert "Traceback" not in stderr and "╭" not in stderr, stderr  # neither Python's nor Typer's
         assert process.returncode in (130, -signal.SIGINT), (process.returncode, stderr)
+
+
+SQUARE = {
+    "scenario": "keyed_60mm_square",
+    "strategies": ["square_blind"],
+    "reference": None,
+    "initial_error": {"position": {"kind": "fixed"},
+                      "deflection": {"kind": "uniform_deflection", "min_deg": 1.0, "max_deg": 90.0},
+                      "light": {"kind": "choice", "conditions": ["normal", "dusk"]}},
+}  # fmt: skip
+
+
+def test_an_unknown_light_condition_names_the_file_key_and_value(write_campaign) -> None:
+    path = write_campaign(small_campaign(**SQUARE))
+    result = runner.invoke(app, ["validate", str(path)])
+    assert result.exit_code == 2
+    assert str(path) in result.stderr and "light.conditions" in result.stderr and "'dusk'" in result.stderr
+    assert "normal" in result.stderr  # the known conditions
+
+
+def test_a_deflection_on_a_scene_without_a_sixth_joint_is_refused(write_campaign) -> None:
+    deflection = {"kind": "uniform_deflection", "min_deg": 1, "max_deg": 2}
+    data = small_campaign(initial_error={"position": {"kind": "fixed"}, "deflection": deflection})
+    result = runner.invoke(app, ["validate", str(write_campaign(data))])
+    assert result.exit_code == 2 and "no sixth joint" in result.stderr and "keyed_peg_square" in result.stderr
+
+
+def test_a_learned_detector_without_its_net_is_refused(write_campaign) -> None:
+    data = small_campaign(**{**SQUARE, "strategies": [{"name": "keyway_vision", "params": {"detector": "learned"}}]})
+    data["initial_error"]["light"]["conditions"] = ["normal"]
+    result = runner.invoke(app, ["validate", str(write_campaign(data))])
+    assert result.exit_code == 2 and "needs `segmentation`" in result.stderr
+
+
+@pytest.mark.slow
+def test_train_renders_frames_and_writes_the_net_with_its_card(tmp_path: Path) -> None:
+    pytest.importorskip("equinox")
+    pytest.importorskip("cv2")
+    import yaml
+
+    from tests.conftest import TINY_SEGMENTATION
+
+    config = tmp_path / "tiny.yaml"
+    config.write_text(yaml.safe_dump({**TINY_SEGMENTATION, "out": "tiny"}))
+    result = runner.invoke(app, ["train", str(config), "--models", str(tmp_path / "models")])
+    assert result.exit_code == 0, result.output
+    net = tmp_path / "models" / "tiny" / "segnet.eqx"
+    assert result.stdout.strip().splitlines()[-1] == str(net)
+    card = json.loads(net.with_suffix(".json").read_text())
+    assert card["kind"] == "pih.segmentation_model" and card["dataset"]["train_images"] == 6
+    assert "held-out mean IoU" in result.stdout

@@ -39,7 +39,7 @@ class Robot(ABC):
         return {}
 
     @abstractmethod
-    def place(self, initial_error: dict[str, float]) -> None:
+    def place(self, initial_error: dict[str, float | str]) -> None:
         """Put the robot at the trial's sampled start, settled and tared, and hand the rig to the strategy."""
 
     def measurements(self) -> dict[str, Any]:

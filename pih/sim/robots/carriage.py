@@ -6,7 +6,8 @@ press force and a damper sets the free approach speed (force / damping), so cont
 a peg over the hole falls in at a bounded speed. Gravity is compensated, as a robot holding a tool does;
 the wrist sensor still feels the peg's weight, which is tared away at the start.
 
-A scene may give the carriage a tilting wrist (feature `tilt`) and a rotating palm (feature `spin`).
+A scene may give the carriage a tilting wrist (feature `tilt`), a rotating palm (feature `spin`, speed
+driven) and a position-servoed axis about the peg's axis, as a robot's sixth joint (feature `turn`).
 `Carriage` is the typed interface strategies drive: it knows where the robot commands the peg (as a robot
 does); the true offset from the hole is ground truth, kept for rows, never a reading to steer by.
 """
@@ -23,6 +24,7 @@ from pydantic import PositiveFloat
 from pih.sim.rig import Rig
 from pih.sim.robots import Robot, RobotParams
 from pih.sim.sensors import Sensor
+from pih.sim.sensors.camera import Camera, Frame
 from pih.sim.sensors.wrench import WrenchSensor, contact_point
 
 MM = 1e-3
@@ -43,6 +45,12 @@ SPIN_DAMPING_NMS_PER_RAD = 0.2  # the palm's speed loop: with the rotor's inerti
 SPIN_ARMATURE_KG_M2 = 2e-4  # a geared servo's rotor inertia seen at the palm (gear² × rotor): it, not the
 # 6e-6 kg·m² peg, sets how the palm answers a torque; without it the speed loop chattered the contact
 SPIN_TORQUE_LIMIT_NM = 0.3  # a small gripper servo stalls here: a jammed peg is not wrenched at kN
+TURN = "turn"
+TURN_SERVO = "servo_turn"
+TURN_ARMATURE_KG_M2 = 0.05  # an industrial arm's sixth joint: rotor inertia times gear ratio squared
+# (~2e-5 kg·m² × 50²); it, not the 1e-3 kg·m² shaft, sets how the joint answers a torque
+TURN_STIFFNESS_NM_PER_RAD = 2000.0  # a 200 rad/s (32 Hz) position loop on that inertia; the 0.1 N·m of a
+# pressed key sliding on the gear face then lags it by 5e-5 rad, 2 µm at the key's corner
 _FREE_FALL_MARGIN_M = 2e-3  # travel past the surface that means the peg went straight into the hole
 _HOLD_STIFFNESS_N_PER_M = 1.0e5  # a position-held robot axis, as stiff as the in-plane servo
 _TAUGHT_TOLERANCE_M = 1e-6  # the start puts the hanging peg's tip this close to the sampled offset
@@ -106,12 +114,21 @@ def compile_with_drives(spec: mujoco.MjSpec, params: CarriageParams) -> mujoco.M
         for axis in ("x", "y"):
             actuator = spec.add_actuator(name=TILT_SERVO[axis], target=TILT[axis], trntype=mujoco.mjtTrn.mjTRN_JOINT)
             actuator.set_to_position(kp=TILT_STIFFNESS_NM_PER_RAD, dampratio=1.0)
+    if TURN in joints:
+        servo = spec.add_actuator(name=TURN_SERVO, target=TURN, trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        servo.set_to_position(kp=TURN_STIFFNESS_NM_PER_RAD, dampratio=1.0)
     if SPIN in joints:
         drive = spec.add_actuator(name=SPIN_DRIVE, target=SPIN, trntype=mujoco.mjtTrn.mjTRN_JOINT)
         drive.set_to_velocity(kv=SPIN_DAMPING_NMS_PER_RAD)
         drive.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
         drive.forcerange = [-SPIN_TORQUE_LIMIT_NM, SPIN_TORQUE_LIMIT_NM]
     return spec.compile()
+
+
+def add_turn_joint(peg: mujoco.MjsBody) -> None:
+    """The sixth joint: a hinge about the peg's axis (through the tip), its rotor inertia as armature."""
+    joint = peg.add_joint(name=TURN, type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+    joint.armature = TURN_ARMATURE_KG_M2
 
 
 def tilt_angles(azimuth_deg: float, inclination_deg: float) -> tuple[float, float]:
@@ -143,12 +160,19 @@ class Carriage(Robot):
     Core: `touch_down`, `ramp_press`, `press`, `measure`, `follow`, `move_to`, `comply`, `insert`, `retract`,
     `hold_height`, `press_force`, `wrench`, `contact_point`, `commanded_xy`, `tip_z`, `axial_travel`, `time`,
     `dt`, `facts`, `notes`. Feature `tilt` (a tilting wrist): `tilt_to`, `commanded_tilt`. Feature `spin` (a
-    rotating palm): `spin`. A strategy declares the features it uses (`Strategy.needs`).
+    rotating palm): `spin`. Feature `turn` (a sixth joint): `turn_angle`, `commanded_turn`, `turn_to`.
+    Feature `cameras` (camera sensors on the scene): `capture`. A strategy declares the features it uses
+    (`Strategy.needs`).
     """
 
     name = "carriage"
     Params = CarriageParams
-    optional_features = {"tilt": "a tilting wrist", "spin": "a rotating palm"}
+    optional_features = {
+        "tilt": "a tilting wrist",
+        "spin": "a rotating palm",
+        "turn": "a sixth joint about the peg's axis",
+        "cameras": "camera sensors",
+    }
     params: CarriageParams
 
     def __init__(self, rig: Rig, params: CarriageParams, sensors: dict[str, Sensor]) -> None:
@@ -167,12 +191,16 @@ class Carriage(Robot):
         self._tilt = tuple(m.actuator(TILT_SERVO[a]).id for a in "xy") if has_tilt else None
         self._tilt_q = tuple(m.joint(TILT[a]).qposadr[0] for a in "xy") if has_tilt else None
         self._spin = m.actuator(SPIN_DRIVE).id if SPIN_DRIVE in names else None
+        self._turn = m.actuator(TURN_SERVO).id if TURN_SERVO in names else None
+        self._turn_q = m.joint(TURN).qposadr[0] if self._turn is not None else None
+        self.cameras = {n: s for n, s in sensors.items() if isinstance(s, Camera)}
         self._tip = m.site("tip").id
         self._hold_z = _uncompensated_weight_z(m)
         self.contact_z: float | None = None
         self._z_hold: float | None = None  # carriage height held by position control, or None (force control)
         self._z_hold_effort = 0.0  # the press effort when the hold began: the servo's feed-forward
-        rig.add_trace(("cmd_x_m", "cmd_y_m", "x_m", "y_m", "z_m", "spin_rad_s"), self._trace_values)
+        columns = ("cmd_x_m", "cmd_y_m", "x_m", "y_m", "z_m", "spin_rad_s")
+        rig.add_trace(columns + (("turn_rad",) if self._turn is not None else ()), self._trace_values)
 
     @classmethod
     def required_sensors(cls, params: CarriageParams) -> dict[str, str]:
@@ -180,20 +208,23 @@ class Carriage(Robot):
 
     # ------------------------------------------------------------------ set-up
 
-    def place(self, initial_error: dict[str, float]) -> None:
+    def place(self, initial_error: dict[str, float | str]) -> None:
         """Place the peg tip at the sampled offset, approach_gap above the surface, tilted if asked; tare."""
         self.start(
-            x_m=initial_error["x_mm"] * MM,
-            y_m=initial_error["y_mm"] * MM,
-            tilt_azimuth_deg=initial_error.get("tilt_azimuth_deg", 0.0),
-            tilt_deg=initial_error.get("tilt_deg", 0.0),
+            x_m=float(initial_error["x_mm"]) * MM,
+            y_m=float(initial_error["y_mm"]) * MM,
+            tilt_azimuth_deg=float(initial_error.get("tilt_azimuth_deg", 0.0)),
+            tilt_deg=float(initial_error.get("tilt_deg", 0.0)),
+            turn_deg=float(initial_error.get("deflection_deg", 0.0)),
         )
 
-    def start(self, *, x_m: float, y_m: float, tilt_azimuth_deg: float = 0.0, tilt_deg: float = 0.0) -> None:
+    def start(self, *, x_m: float, y_m: float, tilt_azimuth_deg: float = 0.0, tilt_deg: float = 0.0,
+              turn_deg: float = 0.0) -> None:  # fmt: skip
         """Place the peg tip at (x, y), approach_gap above the surface, tilted if asked; tare; start the clock.
 
         A tilt leans the peg's top toward `tilt_azimuth_deg` by `tilt_deg`, about the tip (a cone with its apex
-        at the peg's base); it needs a scene with a wrist. A tool that hangs off a soft joint sags under its
+        at the peg's base); it needs a scene with a wrist. `turn_deg` turns the sixth joint (counterclockwise
+        seen from above); it needs a scene with one. A tool that hangs off a soft joint sags under its
         weight (sideways when horizontal or tilted); the mount is then moved so the settled tip is at (x, y),
         as a robot taught the hole with that tool in hand would be: the offset is the peg's, not the mount's.
         """
@@ -208,6 +239,8 @@ class Carriage(Robot):
             angles = tilt_angles(tilt_azimuth_deg, tilt_deg)
             d.ctrl[list(self._require_tilt())] = angles
             d.qpos[list(self._tilt_q)] = angles
+        if turn_deg:
+            d.ctrl[self._require_turn()] = d.qpos[self._turn_q] = math.radians(turn_deg)
         self._set_press(0.0)
         mujoco.mj_forward(self.model, d)
         rig.settle()
@@ -331,6 +364,40 @@ class Carriage(Robot):
         finally:
             self.data.ctrl[self._spin] = 0.0
 
+    def turn_angle(self) -> float:
+        """The sixth joint's angle (rad, counterclockwise seen from above): its encoder. Feature `turn`."""
+        self._require_turn()
+        return float(self.data.qpos[self._turn_q])
+
+    def commanded_turn(self) -> float:
+        """The sixth joint's commanded angle (rad). Feature `turn`."""
+        return float(self.data.ctrl[self._require_turn()])
+
+    def turn_to(self, angle_rad: float, speed_rad_s: float, until: Callable[[], bool] | None = None) -> bool:
+        """Turn the sixth joint to `angle_rad` at constant commanded speed, under the present press; True if
+        `until` fired first (the command then holds where the joint is). Feature `turn`."""
+        actuator = self._require_turn()
+        ctrl = self.data.ctrl
+        start = float(ctrl[actuator])
+        steps = max(1, math.ceil(abs(angle_rad - start) / speed_rad_s / self.dt))
+        for k in range(1, steps + 1):
+            ctrl[actuator] = start + (angle_rad - start) * k / steps
+            if self._run(1, until=until):
+                ctrl[actuator] = self.data.qpos[self._turn_q]
+                return True
+        return False
+
+    def capture(self, camera: str) -> Frame:
+        """One frame of the camera sensor `camera`: the robot holds still for its exposure, then reads it.
+        Feature `cameras`."""
+        if camera not in self.cameras:
+            raise KeyError(f"no camera sensor {camera!r}; the scenario's cameras: {', '.join(self.cameras) or 'none'}")
+        sensor = self.cameras[camera]
+        self._run(sensor.exposure_steps)
+        frame = sensor.capture(self.data, time_s=self.time)
+        self.rig.record_frame(frame)
+        return frame
+
     def commanded_tilt(self) -> np.ndarray:
         """The wrist's commanded tilt vector (rad): inclination times the unit vector of its azimuth. Feature
         `tilt`."""
@@ -385,6 +452,11 @@ class Carriage(Robot):
             raise RuntimeError("this scene has no wrist to tilt (no 'tilt_x'/'tilt_y' joints)")
         return self._tilt
 
+    def _require_turn(self) -> int:
+        if self._turn is None:
+            raise RuntimeError(f"this scene has no sixth joint (no '{TURN}' joint)")
+        return self._turn
+
     def _set_press(self, force_n: float) -> None:
         if self._z_hold is not None:
             self._z_hold = None
@@ -404,7 +476,8 @@ class Carriage(Robot):
     def _trace_values(self) -> list[float]:
         d = self.data
         spin = 0.0 if self._spin is None else d.ctrl[self._spin]
-        return [*d.ctrl[list(self._servo)], *d.site_xpos[self._tip], spin]
+        turn = () if self._turn is None else (d.qpos[self._turn_q],)
+        return [*d.ctrl[list(self._servo)], *d.site_xpos[self._tip], spin, *turn]
 
     def _run(
         self,

@@ -175,12 +175,12 @@ class DualArm(Robot):
 
     # ------------------------------------------------------------------ set-up
 
-    def place(self, initial_error: dict[str, float]) -> None:
+    def place(self, initial_error: dict[str, float | str]) -> None:
         """Both parts at their start sites (the sampled offset added to the parts it moves), solved by IK
         with the parts level; hold there, settle, tare, and start the clock."""
         m, d, layout = self.model, self.data, self.layout
         mujoco.mj_kinematics(m, d)
-        offset = np.array([initial_error.get("x_mm", 0.0) * MM, initial_error.get("y_mm", 0.0) * MM, 0.0])
+        offset = np.array([float(initial_error.get("x_mm", 0.0)) * MM, float(initial_error.get("y_mm", 0.0)) * MM, 0.0])
         for row, arm in enumerate(ARMS):
             target = d.site_xpos[m.site(layout.start_sites[arm]).id].copy()
             if arm in layout.error_moves:

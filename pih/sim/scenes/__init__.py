@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 import mujoco
@@ -20,6 +20,7 @@ from pih.config import ScenarioSpec
 from pih.registry import Registry
 from pih.sim.facts import SceneFacts
 from pih.sim.goal import FixedHole, Goal
+from pih.sim.lighting import LightCondition
 
 GoalFactory = Callable[[mujoco.MjModel, mujoco.MjData, SceneFacts], Goal]
 
@@ -31,6 +32,7 @@ class BuiltScene:
     facts: SceneFacts
     goal: GoalFactory = FixedHole  # what success is in this scene (pih.sim.goal)
     layout: Any = None  # what the scene's robot kind needs to place itself (e.g. robots.dual_arm.DualArmLayout)
+    lighting: dict[str, LightCondition] = field(default_factory=dict)  # light conditions a trial may draw
 
 
 class Scene(ABC):
@@ -46,6 +48,11 @@ class Scene(ABC):
     @abstractmethod
     def facts(cls, scenario: ScenarioSpec) -> SceneFacts:
         """The scene's facts from the scenario alone (no model is built)."""
+
+    @classmethod
+    def light_conditions(cls, scenario: ScenarioSpec) -> set[str]:
+        """Names of the light conditions a campaign may draw for its cameras (none for a scene without)."""
+        return set()
 
     @abstractmethod
     def build(self, scenario: ScenarioSpec) -> BuiltScene: ...

@@ -1,20 +1,30 @@
 """The keyed-peg paper's gearbox shaft (paper 000, II-A): a 60 mm peg with a flat key, a gear bore with a keyway.
 
-In the circular hole-finding stage the key rides above the gear face, and the peg's bottom face presses on
-the gear face where both the bore and the keyway gap break it: the contact is not symmetric about the axis.
+Two stages, two scenes. In the circular hole-finding stage (`keyed_peg`) the key rides above the gear face,
+and the peg's bottom face presses on the gear face where both the bore and the keyway gap break it: the
+contact is not symmetric about the axis. In the square stage (`keyed_peg_square`, paper 000, III-B) the peg
+is in the bore and the key rests on the gear face, turned off the keyway: the robot turns its sixth joint
+until the key drops in, watched by an end camera on the flange and a bottom camera under the gear.
 """
 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import mujoco
+import numpy as np
 from pydantic import PositiveFloat, model_validator
 
 from pih.config import ScenarioSpec
+from pih.sim.goal import Goal
+from pih.sim.lighting import BACKLIGHT_MATERIAL, LightCondition
 from pih.sim.physics import set_contact
+from pih.sim.robots import carriage
 from pih.sim.scenes import BuiltScene, Scene, SceneFacts
-from pih.sim.scenes.round_peg import RoundPegParams, Slot, build_round_scene, polygon_facts
+from pih.sim.scenes.rings import add_box_ring
+from pih.sim.scenes.round_peg import RoundPegParams, Slot, build_round_scene, hole_polygon, polygon_facts
+from pih.sim.sensors import mount_sensors
 
 MM = 1e-3
 
@@ -65,7 +75,7 @@ class KeyedPeg(Scene):
         bore_r = g.hole_diameter_mm * MM / 2 + margin
         slot = Slot(half_width_m=g.keyway_width_mm * MM / 2 + margin, reach_m=bore_r + g.keyway_depth_mm * MM)
 
-        def add_key(peg: mujoco.MjsBody) -> None:
+        def add_key(spec: mujoco.MjSpec, peg: mujoco.MjsBody) -> None:
             half_height = g.key_height_mm * MM / 2
             centre = g.peg_diameter_mm * MM / 2 + g.key_protrusion_mm * MM - half_height
             a = math.radians(g.key_azimuth_deg)
@@ -80,3 +90,222 @@ class KeyedPeg(Scene):
             set_contact(geom, scenario.physics, friction=g.friction)
 
         return build_round_scene(scenario, g, slot=slot, add_to_peg=add_key)
+
+
+# --------------------------------------------------------------------------- the square stage
+
+KEY = "key"
+KEY_FACE = "key_face"  # the key's top face as the end camera sees it: the segmentation label of class "key"
+GEAR_MATERIAL, KEY_MATERIAL, SHAFT_MATERIAL = "machined_steel", "ground_steel", "shaft_steel"
+
+
+class KeyedPegSquareParams(KeyedPegParams):
+    """The square stage: the key must go `key_insertion_depth_mm` into the keyway; the gear's visible body and
+    the light conditions the cameras may see it under (names the campaign draws from)."""
+
+    key_insertion_depth_mm: PositiveFloat = 2.0
+    gear_outer_diameter_mm: PositiveFloat = 160.0
+    lighting: dict[str, LightCondition] = {}
+
+    @model_validator(mode="after")
+    def _key_registered_at_zero(self) -> KeyedPegSquareParams:
+        if self.key_azimuth_deg != 0.0:
+            raise ValueError(
+                f"key_azimuth_deg must be 0 in the square stage (got {self.key_azimuth_deg}): the sixth joint's "
+                "zero registers key and keyway, and the start's deflection turns the key off"
+            )
+        return self
+
+
+def square_facts(scenario: ScenarioSpec, g: KeyedPegSquareParams) -> SceneFacts:
+    """The peg tip's 'surface' is where it stands when the key rests on the gear face; depth is the key's.
+
+    The clearance the penetration check guards is the tightest fit: the key's side clearance in the keyway.
+    """
+    circular = polygon_facts(scenario, g, sensor_height_m=g.peg_length_mm * MM)
+    side_clearance = (g.keyway_width_mm - g.key_width_mm) * MM / 2
+    return SceneFacts(
+        radial_clearance_m=min(circular.radial_clearance_m, side_clearance),
+        polygon_error_m=circular.polygon_error_m,
+        insertion_depth_m=g.key_insertion_depth_mm * MM,
+        surface_z_m=-g.key_bottom_mm * MM,
+        sensor_height_m=circular.sensor_height_m,
+        peg_length_m=circular.peg_length_m,
+        hole_radius_m=circular.hole_radius_m,
+    )
+
+
+class KeyInKeyway(Goal):
+    """Ground truth of the square stage: how far the key is below the gear face and how far it is turned off
+    the keyway (the arc at its outer face, where the side fit binds); inserted when the key is at depth.
+
+    A key below the gear face can only be in the keyway (the rig's penetration check keeps it from being in
+    the face), so depth is the test; the misalignment is reported beside it. It is not a second test: inside
+    the keyway the key turns by its 25 µm side fit plus what the shaft's 50 µm play in the bore allows.
+    """
+
+    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, facts: SceneFacts,
+                 g: KeyedPegSquareParams) -> None:  # fmt: skip
+        super().__init__(model, data, facts)
+        self._tip = model.site("tip").id
+        self._turn = model.joint(carriage.TURN).qposadr[0]
+        self._key = model.geom(KEY).id
+        self._outer_r = (g.peg_diameter_mm / 2 + g.key_protrusion_mm) * MM
+        self._half_width = g.key_width_mm * MM / 2
+        self._keyway_half = g.keyway_width_mm * MM / 2
+        self._reach = g.hole_diameter_mm * MM / 2 + g.keyway_depth_mm * MM
+        self._key_top = (g.key_bottom_mm + g.key_length_mm) * MM
+
+    def tip_z(self) -> float:
+        return float(self.data.site_xpos[self._tip, 2])
+
+    def true_offset(self) -> tuple[float, float]:
+        x, y, _ = self.data.site_xpos[self._tip]
+        return float(x), float(y)
+
+    def depth(self) -> float:
+        return self.facts.surface_z_m - self.tip_z()
+
+    def misalignment_rad(self) -> float:
+        """The key's turn off the keyway (rad, counterclockwise positive), wrapped to (−π, π]."""
+        angle = float(self.data.qpos[self._turn])
+        return math.remainder(angle, 2 * math.pi)
+
+    def misalignment_m(self) -> float:
+        """The misalignment as arc at the key's outer face (34 mm out), where the side fit binds."""
+        return self.misalignment_rad() * self._outer_r
+
+    def is_inserted(self) -> bool:
+        """The key `key_insertion_depth_mm` below the gear face."""
+        return self.depth() >= self.facts.insertion_depth_m - 1e-9
+
+    def shortfall(self) -> str:
+        return "the key is not in the keyway at depth"
+
+    def extra_fields(self) -> dict[str, Any]:
+        return {
+            "final_misalignment_mm": self.misalignment_m() / MM,
+            "final_misalignment_deg": math.degrees(self.misalignment_rad()),
+        }
+
+    def landmarks(self) -> dict[str, np.ndarray]:
+        """True corners in the world: the key's outer corners on its top face (Q on the clockwise side) and the
+        keyway's outer corners on the gear face (P on the clockwise side)."""
+        angle = float(self.data.qpos[self._turn])
+        c, s = math.cos(angle), math.sin(angle)
+        tip = self.data.site_xpos[self._tip]
+        top = tip[2] + self._key_top
+
+        def key_corner(side: float) -> np.ndarray:
+            x, y = self._outer_r, side * self._half_width
+            return np.array([tip[0] + c * x - s * y, tip[1] + s * x + c * y, top])
+
+        return {
+            "Q": key_corner(-1.0),
+            "Q'": key_corner(1.0),
+            "P": np.array([self._reach, -self._keyway_half, 0.0]),
+            "P'": np.array([self._reach, self._keyway_half, 0.0]),
+        }
+
+
+def _add_materials(spec: mujoco.MjSpec) -> None:
+    """Steel as the cameras see it: a ground (bright) key, a machined (duller) gear, and the room's light
+    behind any gap, whose emission the light condition sets."""
+    for name, rgba, specular, shininess in (
+        (GEAR_MATERIAL, (0.42, 0.42, 0.44, 1), 0.5, 0.3),
+        (KEY_MATERIAL, (0.78, 0.78, 0.80, 1), 0.8, 0.6),
+        (SHAFT_MATERIAL, (0.60, 0.60, 0.62, 1), 0.6, 0.5),
+    ):
+        material = spec.add_material(name=name, rgba=list(rgba))
+        material.specular, material.shininess = specular, shininess
+    spec.add_material(name=BACKLIGHT_MATERIAL, rgba=[1, 1, 1, 1])
+
+
+def _add_visuals(spec: mujoco.MjSpec, g: KeyedPegSquareParams, *, hole_r: float) -> None:
+    """What only the cameras see (no collisions): the gear beyond the modelled face, the room light above,
+    and one light; MuJoCo's headlight is off so the light condition alone sets the exposure."""
+    inner = hole_r + g.ring_width_mm * MM
+    width = g.gear_outer_diameter_mm * MM / 2 - inner
+    thickness = g.plate_thickness_mm * MM
+
+    def visual(geom: mujoco.MjsGeom) -> None:
+        geom.contype = geom.conaffinity = 0
+        geom.material = GEAR_MATERIAL
+
+    add_box_ring(spec.worldbody, prefix="gear_body", inner_r=inner - 1e-4, width=width, z_bottom=-thickness,
+                 thickness=thickness, boxes=24, configure=visual)  # fmt: skip
+    panel = spec.worldbody.add_geom(name="room_light", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.3, 0.3, 0.005],
+                                    pos=[0, 0, 0.3], material=BACKLIGHT_MATERIAL)  # fmt: skip
+    panel.contype = panel.conaffinity = 0
+    spec.worldbody.add_light(name="lamp", pos=[0.1, -0.15, 0.6], dir=[-0.15, 0.25, -1.0],
+                             type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=False)  # fmt: skip
+    spec.visual.headlight.active = 0
+
+
+class KeyedPegSquare(Scene):
+    """The square stage: the keyed peg in the bore on a sixth joint, key resting on the gear face, two cameras.
+
+    Mounts: `wrist` (the F/T sensor, at the peg's top), `flange` (the peg's top, turning with it: the end
+    camera) and `table` (the gear's underside, fixed: the bottom camera, looking up through the bore).
+    """
+
+    name = "keyed_peg_square"
+    Params = KeyedPegSquareParams
+    features = frozenset({"turn", "cameras"})
+    mounts = ("wrist", "flange", "table")
+
+    @classmethod
+    def facts(cls, scenario: ScenarioSpec) -> SceneFacts:
+        return square_facts(scenario, KeyedPegSquareParams.model_validate(scenario.geometry))
+
+    @classmethod
+    def light_conditions(cls, scenario: ScenarioSpec) -> set[str]:
+        return set(KeyedPegSquareParams.model_validate(scenario.geometry).lighting)
+
+    def build(self, scenario: ScenarioSpec) -> BuiltScene:
+        g = KeyedPegSquareParams.model_validate(scenario.geometry)
+        margin = scenario.physics.margin_mm * MM
+        hole_r, _ = hole_polygon(scenario, g)
+        slot = Slot(half_width_m=g.keyway_width_mm * MM / 2 + margin, reach_m=hole_r + g.keyway_depth_mm * MM)
+        length = g.peg_length_mm * MM
+
+        def add_key_and_joint(spec: mujoco.MjSpec, peg: mujoco.MjsBody) -> None:
+            carriage.add_turn_joint(peg)
+            half_height = g.key_height_mm * MM / 2
+            centre = g.peg_diameter_mm * MM / 2 + g.key_protrusion_mm * MM - half_height
+            geom = peg.add_geom(
+                name=KEY,
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=[half_height, g.key_width_mm * MM / 2, g.key_length_mm * MM / 2],
+                pos=[centre, 0.0, (g.key_bottom_mm + g.key_length_mm / 2) * MM],
+                density=g.peg_density_kg_m3,
+                material=KEY_MATERIAL,
+            )
+            set_contact(geom, scenario.physics, friction=g.friction)
+            # A film on the part of the key's top face that stands proud of the shaft: what a camera above sees
+            # of the key, and, as its own geom, what MuJoCo's segmentation labels as the key.
+            shaft_r, outer_r = g.peg_diameter_mm * MM / 2, centre + half_height
+            top = (g.key_bottom_mm + g.key_length_mm) * MM
+            face = peg.add_geom(name=KEY_FACE, type=mujoco.mjtGeom.mjGEOM_BOX, material=KEY_MATERIAL,
+                                size=[(outer_r - shaft_r) / 2, g.key_width_mm * MM / 2, 5e-6],
+                                pos=[(outer_r + shaft_r) / 2, 0.0, top + 1e-5])  # fmt: skip
+            face.contype = face.conaffinity = 0
+            mount_sensors(spec, scenario, "flange", peg, [0, 0, length])
+
+        def prepare(spec: mujoco.MjSpec) -> None:
+            _add_materials(spec)
+            _add_visuals(spec, g, hole_r=hole_r)
+            mount_sensors(spec, scenario, "table", spec.worldbody, [0, 0, -g.plate_thickness_mm * MM])
+
+        def finish(spec: mujoco.MjSpec) -> None:
+            for geom in spec.geoms:
+                if geom.name.startswith(("ring", "keyway")):
+                    geom.material = GEAR_MATERIAL
+                elif geom.name == "peg":
+                    geom.material = SHAFT_MATERIAL
+
+        built = build_round_scene(scenario, g, slot=slot, add_to_peg=add_key_and_joint, prepare=prepare,
+                                  finish=finish, facts=square_facts(scenario, g))  # fmt: skip
+        built.goal = lambda m, d, facts: KeyInKeyway(m, d, facts, g)
+        built.lighting = dict(g.lighting)
+        return built

@@ -64,14 +64,23 @@ def build_round_scene(
     g: RoundPegParams,
     *,
     slot: Slot | None = None,
-    add_to_peg: Callable[[mujoco.MjsBody], None] | None = None,
+    add_to_peg: Callable[[mujoco.MjSpec, mujoco.MjsBody], None] | None = None,
+    prepare: Callable[[mujoco.MjSpec], None] | None = None,
+    finish: Callable[[mujoco.MjSpec], None] | None = None,
+    facts: SceneFacts | None = None,
 ) -> BuiltScene:
-    """Plate with a polygonal hole (and optional keyway slot), peg on the carriage, compiled."""
+    """Plate with a polygonal hole (and optional keyway slot), peg on the carriage, compiled.
+
+    A scene built on this one may `prepare` the empty spec (materials, lights), add to the peg body
+    (`add_to_peg`: a key, a joint, a camera), `finish` the spec before it compiles, and state its own `facts`.
+    """
     physics = scenario.physics
     margin = physics.margin_mm * MM
     spec = mujoco.MjSpec()
     spec.modelname = scenario.name
     apply_options(spec, physics)
+    if prepare is not None:
+        prepare(spec)
 
     hole_r, boxes = hole_polygon(scenario, g)
     add_plate(spec, g, physics, hole_r=hole_r, boxes=boxes, margin=margin, slot=slot)
@@ -89,11 +98,12 @@ def build_round_scene(
     )
     set_contact(geom, physics, friction=g.friction)
     if add_to_peg is not None:
-        add_to_peg(peg)
+        add_to_peg(spec, peg)
     peg.add_site(name="tip", pos=[0, 0, 0])
     mount_sensors(spec, scenario, "wrist", peg, [0, 0, length])
-
-    return compile_scene(spec, scenario, polygon_facts(scenario, g, sensor_height_m=length))
+    if finish is not None:
+        finish(spec)
+    return compile_scene(spec, scenario, facts or polygon_facts(scenario, g, sensor_height_m=length))
 
 
 def hole_polygon(scenario: ScenarioSpec, g: RoundPegParams) -> tuple[float, int]:

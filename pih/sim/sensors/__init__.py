@@ -15,6 +15,7 @@ import numpy as np
 
 from pih.config import ScenarioSpec, Strict
 from pih.registry import Registry
+from pih.sim.lighting import LightCondition
 
 
 class SensorParams(Strict):
@@ -47,6 +48,9 @@ class Sensor(ABC):
 
     def tare(self) -> None:  # noqa: B027
         """Zero on the readings collected since `begin_window`."""
+
+    def set_lighting(self, name: str, condition: LightCondition) -> None:  # noqa: B027 - only cameras render
+        """The trial's light condition (a sensor that renders applies it; others ignore it)."""
 
     def load(self) -> tuple[float, float] | None:
         """|F| (N) and |M| (N·m) of the latest reading, for the safety stop; None if this sensor reads no load."""

@@ -1,0 +1,180 @@
+"""Paper 000's square stage in the report (Huang et al., keyed peg, IV-B): Table 3 (success, corner error, time
+per method), the Table 1-like breakdown of the key-corner error by light condition per detector with each
+detector's identification rate, and Fig. 10 b (the sixth joint's turn over time) for traced trials.
+
+The corner error is ground truth the trial machinery wrote: how far the detected key corner Q lies from the
+true one, in the plane of the key's top face (`q_corner_error_mm`). Rates are over the status-ok trials.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+
+from pih.report.cells import num, pct
+from pih.report.figures import trace_subject
+from pih.report.sections import PaperSection
+from pih.report.stats import wilson_interval
+from pih.report.view import RunView
+from pih.store import trace_name
+
+SQUARE_STRATEGIES = ("keyway_vision", "blind_circumferential")
+DETECTOR_ROWS = {"learned": "ISSbDL", "morphology": "Morphology"}  # the campaign's reference.table rows
+SUCCESS_DEFINITION = (
+    "Success (ground truth, judged by the scene): the key `key_insertion_depth_mm` below the gear face, where it"
+    " can only be in the keyway (rows: `final_misalignment_mm`, its turn off the keyway at its outer face). The"
+    " paper's own completion test (F ≤ 0.10 N, M ≤ 0.01 N·m after the key drops; `completion_thresholds_met`)"
+    " is recorded at depth; the strategies stop stepping on it or on the peg sinking `drop_mm`. Corner error: the"
+    " detected key corner Q against the true one, in the plane of the key's top face (mm); a trial whose frame"
+    " gave no corner has none."
+)
+
+
+def _column(group: pd.DataFrame, name: str) -> pd.Series:
+    if name not in group:
+        return pd.Series(np.nan, index=group.index, dtype=float)
+    return pd.to_numeric(group[name], errors="coerce").astype(float)
+
+
+def _ok(group: pd.DataFrame) -> pd.DataFrame:
+    return group[group["status"] == "ok"] if "status" in group else group.iloc[0:0]
+
+
+def _mean(values: pd.Series) -> float | None:
+    values = values.dropna()
+    return float(values.mean()) if len(values) else None
+
+
+def _identified(group: pd.DataFrame, field: str = "identified_q") -> tuple[int, int]:
+    """Trials whose frame gave the corner (`identified_q`: the key's, `identified_p`: the keyway's), of those
+    that looked for it (a trial that failed on the key's corner never looked for the keyway's)."""
+    if field not in group:
+        return 0, 0
+    looked = group if field == "identified_q" else group[group.get("identified_q", False).astype(bool)]
+    flags = looked[field].dropna().astype(bool)
+    return int(flags.sum()), len(flags)
+
+
+def square_labels(view: RunView) -> list[str]:
+    return [label for label in view.labels() if view.arm(label).strategy in SQUARE_STRATEGIES]
+
+
+def table_3_markdown(view: RunView) -> list[str]:
+    """Table 3: per method, success, the key-corner error and the time, each beside the paper's."""
+    reference = view.reference.get("strategies", {})
+    lines = [
+        "### Table 3: square hole finding (paper 000, IV-B)",
+        "",
+        "| method | trials | success rate [95 % CI] | paper | key-corner error (mm) | paper | keyway-corner error (mm)"
+        " | mean time (s) | paper | key corner identified | keyway corner identified |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for label in square_labels(view):
+        group = _ok(view.group(label))
+        n, wins = len(group), int(group["success"].sum()) if len(group) else 0
+        low, high = wilson_interval(wins, n)
+        paper = reference.get(label, {})
+        times = _column(group[group["success"]] if n else group, "time_s")
+        rates = []
+        for field in ("identified_q", "identified_p"):
+            found, looked = _identified(group, field)
+            rates.append(f"{pct(found / looked)} ({found}/{looked})" if looked else "–")
+        paper_error = (paper.get("values") or {}).get("corner_error_mm")
+        lines.append(
+            f"| {label} | {n} | {pct(wins / n if n else None)} [{pct(low)}, {pct(high)}] | "
+            f"{pct(paper.get('success_rate'))} | {num(_mean(_column(group, 'q_corner_error_mm')))} | "
+            f"{num(paper_error)} | {num(_mean(_column(group, 'p_corner_error_mm')))} | {num(_mean(times))} | "
+            f"{num(paper.get('mean_time_s'))} | {rates[0]} | {rates[1]} |"
+        )
+    return [*lines, "", SUCCESS_DEFINITION, "Times are simulated seconds of the successful trials."]
+
+
+def table_1_markdown(view: RunView) -> list[str]:
+    """Table 1-like: mean key-corner error per light condition for each detector, and what was identified."""
+    table = view.reference.get("table", {})
+    by_detector: dict[str, pd.DataFrame] = {}
+    for label in square_labels(view):
+        group = _ok(view.group(label))
+        if "detector" in group and group["detector"].notna().any():
+            by_detector.setdefault(str(group["detector"].dropna().iloc[0]), group)
+    if not by_detector:
+        return []
+    lights = sorted({str(v) for g in by_detector.values() for v in g.get("initial_error.light", pd.Series()).dropna()})
+    header = "| light | " + " | ".join(f"{DETECTOR_ROWS.get(d, d)} error (mm) | identified | paper"
+                                     for d in by_detector) + " |"  # fmt: skip
+    lines = ["### Table 1: key-corner error by light condition (paper 000, III-B.1)", "", header,
+             "|---|" + "---|---|---|" * len(by_detector)]  # fmt: skip
+    for light in [*lights, "all"]:
+        cells = []
+        for detector, group in by_detector.items():
+            rows = group if light == "all" else group[group["initial_error.light"] == light]
+            found, looked = _identified(rows)
+            paper = (table.get(DETECTOR_ROWS.get(detector, detector), {}).get("values") or {}).get(light)
+            cells += [num(_mean(_column(rows, "q_corner_error_mm"))), f"{found}/{looked}", num(paper)]
+        lines.append(f"| {light.replace('_', ' ')} | " + " | ".join(cells) + " |")
+    notes = [f"{name}: {row['note']}" for name, row in table.items() if row.get("note")]
+    rates = [f"{name} identification rate {pct((row.get('values') or {}).get('identification_rate'))}"
+             for name, row in table.items() if (row.get("values") or {}).get("identification_rate")]  # fmt: skip
+    return [*lines, "", "Paper: " + "; ".join(rates + notes) + "." if rates or notes else ""]
+
+
+def turn_figure(trace_csv: Path, title: str, target: Path) -> Path | None:
+    """Fig. 10 b: the sixth joint's angle (the key's turn off the keyway) over the trial, and the axial force."""
+    trace = pd.read_csv(trace_csv)
+    if "turn_rad" not in trace:
+        return None
+    fig = Figure(figsize=(8, 3.5), layout="constrained")
+    ax = fig.subplots()
+    ax.plot(trace["t_s"], np.degrees(trace["turn_rad"]), lw=1.2, label="key's turn off the keyway (deg)")
+    ax.axhline(0.0, color="k", lw=0.6)
+    ax.set(xlabel="simulated time (s)", ylabel="turn (deg)", title=title)
+    handles = ax.get_legend_handles_labels()[0]
+    force = [c for c in trace.columns if c.endswith("_fz_n")]
+    if force:
+        twin = ax.twinx()
+        twin.plot(trace["t_s"], trace[force[0]], color="C2", lw=0.7, label="F_z (N, right axis)")
+        twin.set_ylabel("F_z (N)")
+        handles += twin.get_legend_handles_labels()[0]
+    ax.legend(handles=handles, fontsize=7, loc="upper right")
+    fig.savefig(target, dpi=120)
+    return target
+
+
+class SquareStageSection(PaperSection):
+    """Tables 3 and 1 and Fig. 10 b for the square stage's vision arms (and the blind arms beside them)."""
+
+    name = "keyway_vision"
+
+    def markdown(self, view: RunView, labels: list[str]) -> list[str]:
+        return ["", *table_3_markdown(view), "", *table_1_markdown(view)]
+
+    def figures(self, view: RunView, labels: list[str], folder: Path) -> list[Path]:
+        figures = []
+        for label in square_labels(view) if self._reports(view) else []:
+            for trial in sorted(view.group(label)["trial"]):
+                trace_csv = folder / "traces" / trace_name(int(trial), label)
+                if trace_csv.is_file():
+                    _, _, outcome = trace_subject(view, trace_csv)
+                    title = f"{label}, trial {int(trial)} ({outcome}): the turn (Fig. 10 b)"
+                    figure = turn_figure(trace_csv, title, folder / f"fig10b-turn-{trace_csv.stem}.png")
+                    if figure is not None:
+                        figures.append(figure)
+        return figures
+
+    def _reports(self, view: RunView) -> bool:
+        return True
+
+
+class BlindSquareSection(SquareStageSection):
+    """The same tables for a run of blind arms alone; beside vision arms, their section reports them."""
+
+    name = "blind_circumferential"
+
+    def markdown(self, view: RunView, labels: list[str]) -> list[str]:
+        return super().markdown(view, labels) if self._reports(view) else []
+
+    def _reports(self, view: RunView) -> bool:
+        return not any(view.arm(label).strategy == "keyway_vision" for label in view.labels())
