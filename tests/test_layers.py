@@ -9,7 +9,7 @@ from tests.conftest import REPO
 
 PACKAGE = REPO / "pih"
 LOWER = ("pih.errors", "pih.registry", "pih.seeding", "pih.rows", "pih.config", "pih.store", "pih.sampling",
-         "pih.report", "pih.vision")  # fmt: skip
+         "pih.report", "pih.vision", "pih.cards")  # fmt: skip
 HIGHER = ("pih.sim", "pih.strategies", "pih.learn", "pih.load", "pih.trial", "pih.run", "pih.cli", "pih.bench")
 
 

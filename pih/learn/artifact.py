@@ -8,7 +8,6 @@ how to retrain.
 from __future__ import annotations
 
 import functools
-import hashlib
 import json
 import os
 from pathlib import Path
@@ -17,17 +16,9 @@ from typing import Any
 import joblib
 from sklearn.pipeline import Pipeline
 
-from pih.errors import MissingModel, ModelFileError
+from pih.cards import card_path, file_hash, read_checked_card
 
 CARD_KIND = "pih.domain_classifier"
-
-
-def card_path(model_path: Path) -> Path:
-    return model_path.with_suffix(".json")
-
-
-def file_hash(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 def save_model(path: Path, model: Pipeline, card: dict[str, Any]) -> None:
@@ -43,25 +34,9 @@ def save_model(path: Path, model: Pipeline, card: dict[str, Any]) -> None:
 
 
 def read_card(path: Path) -> dict[str, Any]:
-    """The card of the model at `path`, after checking both exist and agree.
-
-    A missing file or card is `MissingModel` (train it); a card that does not describe the file is
-    `ModelFileError`. `pih.load` adds the `pih train` command that makes the file to either message.
-    """
-    if not path.is_file():
-        raise MissingModel(path, f"classifier {path} not found")
-    card_file = card_path(path)
-    try:
-        card = json.loads(card_file.read_text())
-    except FileNotFoundError:
-        raise MissingModel(path, f"classifier {path} has no card {card_file.name}") from None
-    except json.JSONDecodeError as exc:
-        raise ModelFileError(path, f"{card_file}: corrupt model card ({exc.msg})") from None
-    if card.get("kind") != CARD_KIND:
-        raise ModelFileError(path, f"{card_file}: not a pih classifier card (kind {card.get('kind')!r})")
-    if card.get("sha256") != file_hash(path):
-        raise ModelFileError(path, f"classifier {path} does not match its card (file hash differs)")
-    return card
+    """The card of the classifier at `path`, after checking both exist and agree (`pih.cards`); `pih.load` adds
+    the `pih train` command that makes the file to either error's message."""
+    return read_checked_card(path, kind=CARD_KIND, what="classifier")
 
 
 @functools.lru_cache(maxsize=8)

@@ -11,11 +11,13 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, ClassVar
 
 import numpy as np
 
-from pih.config import CampaignSpec, Strict
+from pih.config import CampaignSpec, Strict, spec_hash
+from pih.errors import ModelFileError
 from pih.registry import Registry
 from pih.sim.robots import Robot
 
@@ -55,6 +57,18 @@ class Strategy(ABC):
     @abstractmethod
     def run(self, rig: Robot, rng: np.random.Generator) -> Outcome:
         """Search for the hole and insert; raise nothing for an ordinary failure, return an Outcome."""
+
+
+def require_trained_on(card: dict[str, Any], campaign: CampaignSpec, path: Path, what: str) -> None:
+    """Refuse a model whose card says it was trained on another scenario than the campaign's (its hash)."""
+    now = spec_hash(campaign.scenario)
+    if card["scenario_hash"] != now:
+        raise ModelFileError(
+            path,
+            f"{what} {path} was trained on another scenario: {card['training']['scenario']['name']!r} with hash "
+            f"{card['scenario_hash'][:12]}, while this campaign's {campaign.scenario.name!r} resolves to {now[:12]} "
+            "(a geometry, physics, robot or sensor setting differs)",
+        )
 
 
 STRATEGIES: Registry[Strategy] = Registry("strategy", "pih.strategies")

@@ -20,11 +20,11 @@ from typing import TYPE_CHECKING, Annotated, Literal
 import numpy as np
 from pydantic import Field, PositiveFloat, PositiveInt, model_validator
 
-from pih.config import CampaignSpec, ModelFile, spec_hash
-from pih.errors import InputError, ModelFileError
+from pih.config import CampaignSpec, ModelFile
+from pih.errors import InputError
 from pih.sim.robots.carriage import Carriage
 from pih.sim.sensors.camera import Frame
-from pih.strategies import Outcome, Strategy
+from pih.strategies import Outcome, Strategy, require_trained_on
 from pih.strategies.circumferential import (
     CLOCKWISE,
     CircumferentialParams,
@@ -98,14 +98,7 @@ class KeywayVision(Strategy):
             from pih.vision.segnet_card import read_card
 
             path = Path(params.segmentation)
-            card = read_card(path)
-            now = spec_hash(campaign.scenario)
-            if card["scenario_hash"] != now:
-                raise ModelFileError(
-                    path,
-                    f"segmentation net {path} was trained on another scenario (hash {card['scenario_hash'][:12]}; "
-                    f"this campaign's resolves to {now[:12]})",
-                )
+            require_trained_on(read_card(path), campaign, path, "segmentation net")
 
     def run(self, rig: Carriage, rng: np.random.Generator) -> Outcome:
         p = self.params

@@ -9,14 +9,13 @@ from typing import Annotated
 import numpy as np
 from pydantic import PositiveFloat, PositiveInt
 
-from pih.config import CampaignSpec, ModelFile, spec_hash
-from pih.errors import ModelFileError
+from pih.config import CampaignSpec, ModelFile
 from pih.learn.artifact import load_model, read_card
 from pih.learn.config import DatasetSpec
 from pih.learn.domains import DomainSpec, domain_of, feed
 from pih.learn.protocol import feature_vector, press_and_measure
 from pih.sim.robots.carriage import Carriage
-from pih.strategies import Outcome, Strategy, StrategyParams
+from pih.strategies import Outcome, Strategy, StrategyParams, require_trained_on
 
 MM = 1e-3
 
@@ -51,15 +50,7 @@ class PositionVector(Strategy):
     @classmethod
     def check_campaign(cls, params: PositionVectorParams, campaign: CampaignSpec) -> None:
         path = Path(params.classifier)
-        card = read_card(path)
-        now = spec_hash(campaign.scenario)
-        if card["scenario_hash"] != now:
-            raise ModelFileError(
-                path,
-                f"classifier {path} was trained on another scenario: {card['training']['scenario']['name']!r} "
-                f"with hash {card['scenario_hash'][:12]}, while this campaign's {campaign.scenario.name!r} resolves "
-                f"to {now[:12]} (a geometry, physics, robot or sensor setting differs)",
-            )
+        require_trained_on(read_card(path), campaign, path, "classifier")
 
     def run(self, rig: Carriage, rng: np.random.Generator) -> Outcome:
         p = self.params

@@ -16,6 +16,7 @@ from matplotlib.figure import Figure
 
 from pih.report.cells import num, pct
 from pih.report.figures import trace_subject
+from pih.report.frames import column, ok_rows
 from pih.report.sections import PaperSection
 from pih.report.stats import wilson_interval
 from pih.report.view import RunView
@@ -31,16 +32,6 @@ SUCCESS_DEFINITION = (
     " detected key corner Q against the true one, in the plane of the key's top face (mm); a trial whose frame"
     " gave no corner has none."
 )
-
-
-def _column(group: pd.DataFrame, name: str) -> pd.Series:
-    if name not in group:
-        return pd.Series(np.nan, index=group.index, dtype=float)
-    return pd.to_numeric(group[name], errors="coerce").astype(float)
-
-
-def _ok(group: pd.DataFrame) -> pd.DataFrame:
-    return group[group["status"] == "ok"] if "status" in group else group.iloc[0:0]
 
 
 def _mean(values: pd.Series) -> float | None:
@@ -73,11 +64,11 @@ def table_3_markdown(view: RunView) -> list[str]:
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for label in square_labels(view):
-        group = _ok(view.group(label))
+        group = ok_rows(view.group(label))
         n, wins = len(group), int(group["success"].sum()) if len(group) else 0
         low, high = wilson_interval(wins, n)
         paper = reference.get(label, {})
-        times = _column(group[group["success"]] if n else group, "time_s")
+        times = column(group[group["success"]] if n else group, "time_s")
         rates = []
         for field in ("identified_q", "identified_p"):
             found, looked = _identified(group, field)
@@ -85,8 +76,8 @@ def table_3_markdown(view: RunView) -> list[str]:
         paper_error = (paper.get("values") or {}).get("corner_error_mm")
         lines.append(
             f"| {label} | {n} | {pct(wins / n if n else None)} [{pct(low)}, {pct(high)}] | "
-            f"{pct(paper.get('success_rate'))} | {num(_mean(_column(group, 'q_corner_error_mm')))} | "
-            f"{num(paper_error)} | {num(_mean(_column(group, 'p_corner_error_mm')))} | {num(_mean(times))} | "
+            f"{pct(paper.get('success_rate'))} | {num(_mean(column(group, 'q_corner_error_mm')))} | "
+            f"{num(paper_error)} | {num(_mean(column(group, 'p_corner_error_mm')))} | {num(_mean(times))} | "
             f"{num(paper.get('mean_time_s'))} | {rates[0]} | {rates[1]} |"
         )
     return [*lines, "", SUCCESS_DEFINITION, "Times are simulated seconds of the successful trials."]
@@ -97,7 +88,7 @@ def table_1_markdown(view: RunView) -> list[str]:
     table = view.reference.get("table", {})
     by_detector: dict[str, pd.DataFrame] = {}
     for label in square_labels(view):
-        group = _ok(view.group(label))
+        group = ok_rows(view.group(label))
         if "detector" in group and group["detector"].notna().any():
             by_detector.setdefault(str(group["detector"].dropna().iloc[0]), group)
     if not by_detector:
@@ -113,7 +104,7 @@ def table_1_markdown(view: RunView) -> list[str]:
             rows = group if light == "all" else group[group["initial_error.light"] == light]
             found, looked = _identified(rows)
             paper = (table.get(DETECTOR_ROWS.get(detector, detector), {}).get("values") or {}).get(light)
-            cells += [num(_mean(_column(rows, "q_corner_error_mm"))), f"{found}/{looked}", num(paper)]
+            cells += [num(_mean(column(rows, "q_corner_error_mm"))), f"{found}/{looked}", num(paper)]
         lines.append(f"| {light.replace('_', ' ')} | " + " | ".join(cells) + " |")
     notes = [f"{name}: {row['note']}" for name, row in table.items() if row.get("note")]
     rates = [f"{name} identification rate {pct((row.get('values') or {}).get('identification_rate'))}"

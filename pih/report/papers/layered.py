@@ -13,11 +13,11 @@ from pathlib import Path
 import pandas as pd
 
 from pih.report.figures import trace_subject
+from pih.report.frames import ok_rows
 from pih.report.papers.layered_figures import paths_figure, rms_joints_figure
 from pih.report.papers.layered_tables import (
     NONE_MODE,
     arm_mode,
-    ok_rows,
     power_change_markdown,
     split_markdown,
     table_i_markdown,

@@ -9,7 +9,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from pih.report.papers.layered_tables import ARMS, ok_rows
+from pih.report.frames import ok_rows
+from pih.report.papers.layered_tables import ARMS
 
 JOINTS = 7
 RMS_QUANTITIES = (  # row field stem, axis label

@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 
 from pih.report.cells import num, pct
+from pih.report.frames import column, ok_rows
 from pih.report.stats import wilson_interval
 
 NONE_MODE = "none"  # the mode value of a phase an arm does not run
@@ -50,18 +51,6 @@ PAPER_SPLIT_EXAMPLE = (
 def signed_pct(value: float | None) -> str:
     """-0.368 → "-36.8 %", 0.152 → "+15.2 %"; missing → "–"."""
     return "–" if value is None or math.isnan(value) else f"{100 * value:+.1f} %"
-
-
-def column(group: pd.DataFrame, name: str) -> pd.Series:
-    """A numeric column of the frame (NaN where a row lacks it or holds null); all NaN if no row has it."""
-    if name not in group:
-        return pd.Series(np.nan, index=group.index, dtype=float)
-    return pd.to_numeric(group[name], errors="coerce").astype(float)
-
-
-def ok_rows(group: pd.DataFrame) -> pd.DataFrame:
-    """The status-ok rows: the trials a rate counts (invalid and error rows say nothing about the strategy)."""
-    return group[group["status"] == "ok"] if "status" in group else group.iloc[0:0]
 
 
 def arm_mode(group: pd.DataFrame, field: str) -> str | None:

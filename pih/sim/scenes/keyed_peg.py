@@ -17,7 +17,7 @@ import numpy as np
 from pydantic import PositiveFloat, model_validator
 
 from pih.config import ScenarioSpec
-from pih.sim.goal import Goal
+from pih.sim.goal import FixedHole
 from pih.sim.lighting import BACKLIGHT_MATERIAL, LightCondition
 from pih.sim.physics import set_contact
 from pih.sim.robots import carriage
@@ -135,7 +135,7 @@ def square_facts(scenario: ScenarioSpec, g: KeyedPegSquareParams) -> SceneFacts:
     )
 
 
-class KeyInKeyway(Goal):
+class KeyInKeyway(FixedHole):
     """Ground truth of the square stage: how far the key is below the gear face and how far it is turned off
     the keyway (the arc at its outer face, where the side fit binds); inserted when the key is at depth.
 
@@ -147,7 +147,6 @@ class KeyInKeyway(Goal):
     def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, facts: SceneFacts,
                  g: KeyedPegSquareParams) -> None:  # fmt: skip
         super().__init__(model, data, facts)
-        self._tip = model.site("tip").id
         self._turn = model.joint(carriage.TURN).qposadr[0]
         self._key = model.geom(KEY).id
         self._outer_r = (g.peg_diameter_mm / 2 + g.key_protrusion_mm) * MM
@@ -155,16 +154,6 @@ class KeyInKeyway(Goal):
         self._keyway_half = g.keyway_width_mm * MM / 2
         self._reach = g.hole_diameter_mm * MM / 2 + g.keyway_depth_mm * MM
         self._key_top = (g.key_bottom_mm + g.key_length_mm) * MM
-
-    def tip_z(self) -> float:
-        return float(self.data.site_xpos[self._tip, 2])
-
-    def true_offset(self) -> tuple[float, float]:
-        x, y, _ = self.data.site_xpos[self._tip]
-        return float(x), float(y)
-
-    def depth(self) -> float:
-        return self.facts.surface_z_m - self.tip_z()
 
     def misalignment_rad(self) -> float:
         """The key's turn off the keyway (rad, counterclockwise positive), wrapped to (−π, π]."""
