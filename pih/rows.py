@@ -16,11 +16,13 @@ RESERVED_FIELDS = frozenset(
      "initial_error", "finite", "wall_s"}
 )  # fmt: skip
 RESERVED_PREFIXES = ("final_", "max_", "strategy")
+RESERVED_SUFFIXES = ("_corner_error_mm",)  # a detected corner against the true one: ground truth
 
 
 def is_reserved(field: str) -> bool:
-    """Whether `field` is one only the trial machinery writes (`success`, `final_offset_mm`, `max_force_n`, ...)."""
-    return field in RESERVED_FIELDS or field.startswith(RESERVED_PREFIXES)
+    """Whether `field` is one only the trial machinery writes (`success`, `final_offset_mm`, `max_force_n`,
+    `q_corner_error_mm`, ...)."""
+    return field in RESERVED_FIELDS or field.startswith(RESERVED_PREFIXES) or field.endswith(RESERVED_SUFFIXES)
 
 
 def json_value(value: Any) -> Any:
