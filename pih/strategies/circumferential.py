@@ -76,8 +76,9 @@ def push_in(rig: Carriage, p: CircumferentialParams, info: dict) -> Outcome:
 
 
 class BlindCircumferential(Strategy):
-    """Blind circumferential search (paper 000, Table 3's baseline): from where the key rests, step clockwise
-    `step_mm` of arc at a time, pressing and checking the axial force after each, until the key drops.
+    """Blind circumferential search (paper 000, Table 3's baseline): step clockwise until the key drops.
+
+    From where the key rests, turn `step_mm` of arc at a time, pressing and checking after each step.
 
     Randomised: the start (the key's deflection, by the campaign) and the sensor noise. Success (judged by the
     rig): the key `key_insertion_depth_mm` into the keyway.
