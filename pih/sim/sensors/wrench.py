@@ -3,7 +3,8 @@
 MuJoCo's sensor `noise` attribute does nothing, so sampling period, bias, white noise and a first-order
 low-pass filter are applied here, drawing noise from the sensor's own seeded stream. Convention: the reading
 is the load the world puts on the tool, in the sensor frame (the tool's: aligned with the world while the peg is
-upright and its sixth joint, if any, at zero), moments about the sensor origin; pressing the peg down on the plate reads as positive F_z after taring.
+upright and its sixth joint, if any, at zero), moments about the sensor origin; pressing the peg down on the
+plate reads as positive F_z after taring.
 """
 
 from __future__ import annotations
