@@ -16,7 +16,7 @@ from pih.run.plan import plan
 from pih.run.runner import run_campaign
 from pih.sim.rig import Rig
 from pih.store import RunDirectory
-from pih.trial import TrialTask, open_rig, run_trial, scene_for
+from pih.trial import TrialTask, open_rig, place, run_trial, scene_for
 
 
 class RecordingRig(Rig):
@@ -131,9 +131,7 @@ def camera_lines(spec: CampaignSpec, task: TrialTask) -> Iterator[str]:
     if not cameras:
         return
     rig, robot = open_rig(spec.scenario, limits=task.limits, seed=task.seed, label="bench")
-    if "light" in task.initial_error:
-        rig.set_light(str(task.initial_error["light"]))
-    robot.place(task.initial_error)
+    place(rig, robot, task.initial_error)
     assert isinstance(robot, Carriage)
     for name in cameras:
         sensor = robot.cameras[name]

@@ -83,6 +83,15 @@ def open_rig(
     return rig, robot_cls(rig, robot_cls.Params.model_validate(scenario.robot.params), sensors)
 
 
+def place(rig: Rig, robot: Robot, initial_error: dict[str, float | str]) -> None:
+    """Start a trial where its sampled error says: the cameras under its light condition (if it drew one), the
+    robot placed, settled and tared. Trials, rendered training frames and benchmarks all start this way."""
+    light = initial_error.get("light")
+    if light is not None:
+        rig.set_light(str(light))
+    robot.place(initial_error)
+
+
 _NO_RIG = {"time_s": 0.0, "finite": True, "max_penetration_mm": 0.0}
 
 
@@ -105,10 +114,7 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
     try:
         rig, robot = open_rig(task.scenario, limits=task.limits, seed=task.seed, label=label, trace=trace,
                               rig_class=rig_class)  # fmt: skip
-        light = task.initial_error.get("light")
-        if light is not None:
-            rig.set_light(str(light))
-        robot.place(task.initial_error)
+        place(rig, robot, task.initial_error)
         strategy = STRATEGIES.get(task.strategy.name).from_dict(task.strategy.params)
         outcome = strategy.run(robot, strategy_rng(task.seed, label))
         reason, info = outcome.reason, outcome.info

@@ -23,7 +23,7 @@ from pih.run.provenance import code_version
 from pih.seeding import error_rng
 from pih.sim.robots.carriage import Carriage
 from pih.sim.sensors.camera import Camera
-from pih.trial import open_rig
+from pih.trial import open_rig, place
 from pih.vision.segmenters import CLASSES
 
 LABEL_GEOMS = {"key": "key_face", "aperture": "room_light"}  # class -> the geom whose pixels it is
@@ -110,8 +110,7 @@ def render_frames(spec: SegmentationTrainingSpec, count: int, *, stream: int,
         rig, robot = open_rig(spec.scenario, limits=LimitsSpec(time_budget_s=10.0), seed=spec.seed + i,
                               label=f"frames-{stream}")  # fmt: skip
         assert isinstance(robot, Carriage)
-        rig.set_light(light)
-        robot.place({"x_mm": 0.0, "y_mm": 0.0, "deflection_deg": deflection})
+        place(rig, robot, {"x_mm": 0.0, "y_mm": 0.0, "deflection_deg": deflection, "light": light})
         robot.touch_down(f.press_n)
         frame = robot.capture(camera)
         sensor = robot.cameras[camera]

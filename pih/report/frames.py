@@ -1,6 +1,9 @@
-"""Row-frame helpers every paper table shares: a numeric column however sparse, and the rows a rate counts."""
+"""Row-frame helpers every paper table shares: a numeric column however sparse, the rows a rate counts, and
+the mean time of the successful ones."""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import pandas as pd
@@ -16,3 +19,10 @@ def column(group: pd.DataFrame, name: str) -> pd.Series:
 def ok_rows(group: pd.DataFrame) -> pd.DataFrame:
     """The status-ok rows: the trials a rate counts (invalid and error rows say nothing about the strategy)."""
     return group[group["status"] == "ok"] if "status" in group else group.iloc[0:0]
+
+
+def mean_success_time_s(group: pd.DataFrame) -> float:
+    """Mean simulated time of the successful status-ok trials (NaN when none)."""
+    ok = ok_rows(group)
+    times = column(ok, "time_s")[ok["success"].astype(bool)].dropna() if len(ok) else pd.Series(dtype=float)
+    return float(times.mean()) if len(times) else math.nan

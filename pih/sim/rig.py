@@ -144,10 +144,11 @@ class Rig:
         errors: dict[str, float] = {}
         for frame, truth in self.frames:
             for mark in frame.marks:
-                if mark.label in truth and f"{mark.label.lower()}_corner_error_mm" not in errors:
+                field = f"{mark.label.lower()}_corner_error_mm"
+                if mark.label in truth and field not in errors:
                     point = truth[mark.label]
                     found = frame.model.to_plane(mark.points_px[:1], float(point[2]))[0]
-                    errors[f"{mark.label.lower()}_corner_error_mm"] = float(np.hypot(*(found[:2] - point[:2]))) / 1e-3
+                    errors[field] = float(np.hypot(*(found[:2] - point[:2]))) / 1e-3
         return errors
 
     def add_trace(self, columns: Sequence[str], values: TraceSource) -> None:

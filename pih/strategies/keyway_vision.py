@@ -109,7 +109,7 @@ class KeywayVision(Strategy):
             return Outcome(False, "the key met no face: it fell in before the search", info)
         axis = rig.commanded_xy()  # the hole axis, where the circular stage left the peg
 
-        from pih.vision.corners import ShapeFilter, best_region
+        from pih.vision.corners import Region, ShapeFilter, best_region
         from pih.vision.keyway import (
             azimuth,
             chord_angle,
@@ -139,9 +139,14 @@ class KeywayVision(Strategy):
         key_centre_offset = azimuth(key_xy.mean(axis=0), axis) - azimuth(q, axis)  # centre is ccw of Q
 
         face_z = p.gear_face_z_mm * MM
-        bottom = rig.capture(p.bottom_camera)
-        aperture = vertical_opening(segmenter.mask(bottom.image, "aperture"), p.clearance_line_px)
-        keyway_region = best_region(aperture, keyway_shape)
+
+        def light_through_keyway(shape: ShapeFilter) -> tuple[Frame, Region | None]:
+            """A bottom-camera frame and its region of light through the keyway, the top clearance's line dropped."""
+            frame = rig.capture(p.bottom_camera)
+            mask = vertical_opening(segmenter.mask(frame.image, "aperture"), p.clearance_line_px)
+            return frame, best_region(mask, shape)
+
+        bottom, keyway_region = light_through_keyway(keyway_shape)
         if keyway_region is None:
             return Outcome(False, "the keyway's corner was not identified", info)
         pc = outer_clockwise_corner(world_corners(keyway_region, bottom.model, face_z), axis)
@@ -159,8 +164,7 @@ class KeywayVision(Strategy):
         info["coarse_s"] = rig.time
 
         # Fine: the gap's corners e1, e2 in the bottom camera.
-        bottom = rig.capture(p.bottom_camera)
-        gap = best_region(vertical_opening(segmenter.mask(bottom.image, "aperture"), p.clearance_line_px), gap_shape)
+        bottom, gap = light_through_keyway(gap_shape)
         direction = CLOCKWISE
         if gap is not None:
             e1, e2 = outer_corners(world_corners(gap, bottom.model, face_z), axis)
@@ -189,18 +193,13 @@ def _vision_modules(p: KeywayVisionParams) -> list[str]:
 
 
 def _segmenter(p: KeywayVisionParams) -> Segmenter:
-    """The detector's segmentation; a learned net is loaded once per process and file."""
+    """The detector's segmentation (`segnet.load` checks the net's card and loads it once per process)."""
     from pih.vision.segmenters import LearnedSegmenter, ThresholdSegmenter
 
     if p.detector == "morphology":
         return ThresholdSegmenter(p.threshold)
     assert p.segmentation is not None
-    if p.segmentation not in _LEARNED:
-        _LEARNED[p.segmentation] = LearnedSegmenter(Path(p.segmentation))
-    return _LEARNED[p.segmentation]
-
-
-_LEARNED: dict[str, Segmenter] = {}
+    return LearnedSegmenter(Path(p.segmentation))
 
 
 def _mark(frame: Frame, label: str, point_xy: np.ndarray, z: float) -> None:

@@ -16,7 +16,7 @@ from matplotlib.figure import Figure
 
 from pih.report.cells import num, pct
 from pih.report.figures import trace_subject
-from pih.report.frames import column, ok_rows
+from pih.report.frames import column, mean_success_time_s, ok_rows
 from pih.report.sections import PaperSection
 from pih.report.stats import wilson_interval
 from pih.report.view import RunView
@@ -32,11 +32,6 @@ SUCCESS_DEFINITION = (
     " detected key corner Q against the true one, in the plane of the key's top face (mm); a trial whose frame"
     " gave no corner has none."
 )
-
-
-def _mean(values: pd.Series) -> float | None:
-    values = values.dropna()
-    return float(values.mean()) if len(values) else None
 
 
 def _identified(group: pd.DataFrame, field: str = "identified_q") -> tuple[int, int]:
@@ -68,7 +63,6 @@ def table_3_markdown(view: RunView) -> list[str]:
         n, wins = len(group), int(group["success"].sum()) if len(group) else 0
         low, high = wilson_interval(wins, n)
         paper = reference.get(label, {})
-        times = column(group[group["success"]] if n else group, "time_s")
         rates = []
         for field in ("identified_q", "identified_p"):
             found, looked = _identified(group, field)
@@ -76,9 +70,9 @@ def table_3_markdown(view: RunView) -> list[str]:
         paper_error = (paper.get("values") or {}).get("corner_error_mm")
         lines.append(
             f"| {label} | {n} | {pct(wins / n if n else None)} [{pct(low)}, {pct(high)}] | "
-            f"{pct(paper.get('success_rate'))} | {num(_mean(column(group, 'q_corner_error_mm')))} | "
-            f"{num(paper_error)} | {num(_mean(column(group, 'p_corner_error_mm')))} | {num(_mean(times))} | "
-            f"{num(paper.get('mean_time_s'))} | {rates[0]} | {rates[1]} |"
+            f"{pct(paper.get('success_rate'))} | {num(column(group, 'q_corner_error_mm').mean())} | "
+            f"{num(paper_error)} | {num(column(group, 'p_corner_error_mm').mean())} | "
+            f"{num(mean_success_time_s(group))} | {num(paper.get('mean_time_s'))} | {rates[0]} | {rates[1]} |"
         )
     return [*lines, "", SUCCESS_DEFINITION, "Times are simulated seconds of the successful trials."]
 
@@ -104,7 +98,7 @@ def table_1_markdown(view: RunView) -> list[str]:
             rows = group if light == "all" else group[group["initial_error.light"] == light]
             found, looked = _identified(rows)
             paper = (table.get(DETECTOR_ROWS.get(detector, detector), {}).get("values") or {}).get(light)
-            cells += [num(_mean(column(rows, "q_corner_error_mm"))), f"{found}/{looked}", num(paper)]
+            cells += [num(column(rows, "q_corner_error_mm").mean()), f"{found}/{looked}", num(paper)]
         lines.append(f"| {light.replace('_', ' ')} | " + " | ".join(cells) + " |")
     notes = [f"{name}: {row['note']}" for name, row in table.items() if row.get("note")]
     rates = [f"{name} identification rate {pct((row.get('values') or {}).get('identification_rate'))}"

@@ -17,7 +17,7 @@ import numpy as np
 import pandas as pd
 
 from pih.report.cells import num, pct
-from pih.report.frames import column, ok_rows
+from pih.report.frames import column, mean_success_time_s, ok_rows
 from pih.report.stats import wilson_interval
 
 NONE_MODE = "none"  # the mode value of a phase an arm does not run
@@ -77,13 +77,6 @@ def rate_cell(group: pd.DataFrame, paper_rate: float | None) -> str:
         low, high = wilson_interval(hits, n)
         cell = f"{hits}/{n} = {pct(hits / n)} [{pct(low)}, {pct(high)}]"
     return cell + (f" (paper {pct(paper_rate)})" if paper_rate is not None else "")
-
-
-def mean_success_time_s(group: pd.DataFrame) -> float:
-    """Mean simulated time of the successful status-ok trials (NaN when none)."""
-    ok = ok_rows(group)
-    times = column(ok, "time_s")[ok["success"].astype(bool)].dropna() if len(ok) else pd.Series(dtype=float)
-    return float(times.mean()) if len(times) else math.nan
 
 
 def beside(value: float, paper: float | None) -> str:

@@ -27,6 +27,7 @@ from pih.sim.scenes.round_peg import RoundPegParams, Slot, build_round_scene, ho
 from pih.sim.sensors import mount_sensors
 
 MM = 1e-3
+KEY = "key"
 
 
 class KeyedPegParams(RoundPegParams):
@@ -71,30 +72,36 @@ class KeyedPeg(Scene):
 
     def build(self, scenario: ScenarioSpec) -> BuiltScene:
         g = KeyedPegParams.model_validate(scenario.geometry)
-        margin = scenario.physics.margin_mm * MM
-        bore_r = g.hole_diameter_mm * MM / 2 + margin
-        slot = Slot(half_width_m=g.keyway_width_mm * MM / 2 + margin, reach_m=bore_r + g.keyway_depth_mm * MM)
+        return build_round_scene(scenario, g, slot=keyway_slot(scenario, g),
+                                 add_to_peg=lambda spec, peg: add_key(peg, g, scenario))  # fmt: skip
 
-        def add_key(spec: mujoco.MjSpec, peg: mujoco.MjsBody) -> None:
-            half_height = g.key_height_mm * MM / 2
-            centre = g.peg_diameter_mm * MM / 2 + g.key_protrusion_mm * MM - half_height
-            a = math.radians(g.key_azimuth_deg)
-            geom = peg.add_geom(
-                name="key",
-                type=mujoco.mjtGeom.mjGEOM_BOX,
-                size=[half_height, g.key_width_mm * MM / 2, g.key_length_mm * MM / 2],
-                pos=[centre * math.cos(a), centre * math.sin(a), (g.key_bottom_mm + g.key_length_mm / 2) * MM],
-                quat=[math.cos(a / 2), 0, 0, math.sin(a / 2)],
-                density=g.peg_density_kg_m3,
-            )
-            set_contact(geom, scenario.physics, friction=g.friction)
 
-        return build_round_scene(scenario, g, slot=slot, add_to_peg=add_key)
+def keyway_slot(scenario: ScenarioSpec, g: KeyedPegParams) -> Slot:
+    """The keyway cut into the plate along +x, its walls and bottom set back by the contact margin."""
+    margin = scenario.physics.margin_mm * MM
+    bore_r = g.hole_diameter_mm * MM / 2 + margin
+    return Slot(half_width_m=g.keyway_width_mm * MM / 2 + margin, reach_m=bore_r + g.keyway_depth_mm * MM)
+
+
+def add_key(peg: mujoco.MjsBody, g: KeyedPegParams, scenario: ScenarioSpec) -> mujoco.MjsGeom:
+    """The flat key: a box set into the shaft at `key_azimuth_deg`, standing `key_protrusion_mm` proud."""
+    half_height = g.key_height_mm * MM / 2
+    centre = g.peg_diameter_mm * MM / 2 + g.key_protrusion_mm * MM - half_height
+    a = math.radians(g.key_azimuth_deg)
+    geom = peg.add_geom(
+        name=KEY,
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=[half_height, g.key_width_mm * MM / 2, g.key_length_mm * MM / 2],
+        pos=[centre * math.cos(a), centre * math.sin(a), (g.key_bottom_mm + g.key_length_mm / 2) * MM],
+        quat=[math.cos(a / 2), 0, 0, math.sin(a / 2)],
+        density=g.peg_density_kg_m3,
+    )
+    set_contact(geom, scenario.physics, friction=g.friction)
+    return geom
 
 
 # --------------------------------------------------------------------------- the square stage
 
-KEY = "key"
 KEY_FACE = "key_face"  # the key's top face as the end camera sees it: the segmentation label of class "key"
 GEAR_MATERIAL, KEY_MATERIAL, SHAFT_MATERIAL = "machined_steel", "ground_steel", "shaft_steel"
 
@@ -148,7 +155,6 @@ class KeyInKeyway(FixedHole):
                  g: KeyedPegSquareParams) -> None:  # fmt: skip
         super().__init__(model, data, facts)
         self._turn = model.joint(carriage.TURN).qposadr[0]
-        self._key = model.geom(KEY).id
         self._outer_r = (g.peg_diameter_mm / 2 + g.key_protrusion_mm) * MM
         self._half_width = g.key_width_mm * MM / 2
         self._keyway_half = g.keyway_width_mm * MM / 2
@@ -253,27 +259,16 @@ class KeyedPegSquare(Scene):
 
     def build(self, scenario: ScenarioSpec) -> BuiltScene:
         g = KeyedPegSquareParams.model_validate(scenario.geometry)
-        margin = scenario.physics.margin_mm * MM
         hole_r, _ = hole_polygon(scenario, g)
-        slot = Slot(half_width_m=g.keyway_width_mm * MM / 2 + margin, reach_m=hole_r + g.keyway_depth_mm * MM)
         length = g.peg_length_mm * MM
 
         def add_key_and_joint(spec: mujoco.MjSpec, peg: mujoco.MjsBody) -> None:
             carriage.add_turn_joint(peg)
-            half_height = g.key_height_mm * MM / 2
-            centre = g.peg_diameter_mm * MM / 2 + g.key_protrusion_mm * MM - half_height
-            geom = peg.add_geom(
-                name=KEY,
-                type=mujoco.mjtGeom.mjGEOM_BOX,
-                size=[half_height, g.key_width_mm * MM / 2, g.key_length_mm * MM / 2],
-                pos=[centre, 0.0, (g.key_bottom_mm + g.key_length_mm / 2) * MM],
-                density=g.peg_density_kg_m3,
-                material=KEY_MATERIAL,
-            )
-            set_contact(geom, scenario.physics, friction=g.friction)
+            add_key(peg, g, scenario).material = KEY_MATERIAL
             # A film on the part of the key's top face that stands proud of the shaft: what a camera above sees
             # of the key, and, as its own geom, what MuJoCo's segmentation labels as the key.
-            shaft_r, outer_r = g.peg_diameter_mm * MM / 2, centre + half_height
+            shaft_r = g.peg_diameter_mm * MM / 2
+            outer_r = shaft_r + g.key_protrusion_mm * MM
             top = (g.key_bottom_mm + g.key_length_mm) * MM
             face = peg.add_geom(name=KEY_FACE, type=mujoco.mjtGeom.mjGEOM_BOX, material=KEY_MATERIAL,
                                 size=[(outer_r - shaft_r) / 2, g.key_width_mm * MM / 2, 5e-6],
@@ -293,8 +288,8 @@ class KeyedPegSquare(Scene):
                 elif geom.name == "peg":
                     geom.material = SHAFT_MATERIAL
 
-        built = build_round_scene(scenario, g, slot=slot, add_to_peg=add_key_and_joint, prepare=prepare,
-                                  finish=finish, facts=square_facts(scenario, g))  # fmt: skip
+        built = build_round_scene(scenario, g, slot=keyway_slot(scenario, g), add_to_peg=add_key_and_joint,
+                                  prepare=prepare, finish=finish, facts=square_facts(scenario, g))  # fmt: skip
         built.goal = lambda m, d, facts: KeyInKeyway(m, d, facts, g)
         built.lighting = dict(g.lighting)
         return built
