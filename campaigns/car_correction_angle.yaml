@@ -7,6 +7,7 @@ trials: 50                       # not stated for the preliminary experiment: 50
 scenario: car_16mm
 initial_error:
   position: {kind: uniform_square, half_width_mm: 4.0}
+  position_at: top               # paper 001, III-D: errors are "based on the top position of the peg" (robot side)
   orientation: {kind: cone, max_deg: 5.0}
 limits:
   time_budget_s: 40.0

@@ -8,6 +8,7 @@ trials: 30
 scenario: car_16mm
 initial_error:
   position: {kind: uniform_square, half_width_mm: 4.0}
+  position_at: top               # paper 001, III-D: errors are "based on the top position of the peg" (robot side)
   orientation: {kind: cone, max_deg: 5.0}
 limits:
   time_budget_s: 60.0            # the spiral covers π·r²/(p·v): 2.8 mm of the 5.7 mm it would need

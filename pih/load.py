@@ -2,10 +2,11 @@
 
 `pih.config` checks the shape of a campaign; this module looks up each name it uses (scene, robot, sensors,
 strategies), validates their keys against the plugin's own `Params` (filling in defaults, so the manifest
-holds every value a trial used), resolves model files against the project's models folder, and refuses what
-cannot run: a strategy whose robot or primitives the scene lacks, a tilt on a scene without a wrist, a
-missing or mismatched model. Every message names the file, line and key. A missing model is collected as a
-warning instead when the caller asks (`pih validate` without `--strict`).
+holds every value a trial used: a key added after specs were first hashed is left out of the resolved spec at
+its default, and each arm's record lists its robot's and sensors' params in full), resolves model files against
+the project's models folder, and refuses what cannot run: a strategy whose robot or primitives the scene lacks,
+a tilt on a scene without a wrist, a missing or mismatched model. Every message names the file, line and key.
+A missing model is collected as a warning instead when the caller asks (`pih validate` without `--strict`).
 """
 
 from __future__ import annotations
@@ -87,10 +88,14 @@ def project_of(path: Path, *, configs: Path | None = None, models: Path | None =
 
 
 def arm_records(spec: CampaignSpec) -> list[dict[str, Any]]:
-    """What the report needs of each arm, from the plugins: the strategy, whether it inserts, the scene's facts."""
+    """What the report needs of each arm, from the plugins: the strategy and its params (the variant's merged in),
+    whether it inserts, the scene's facts, and the robot's and sensors' params in full (a key the resolved spec
+    leaves out at its default, `pih.config.base.added_key`, is here with its value)."""
     records = []
     for arm in spec.arms():
         facts = SCENES.get(arm.scenario.scene).facts(arm.scenario)
+        robot = ROBOTS.get(arm.scenario.robot.kind).Params.model_validate(arm.scenario.robot.params)
+        sensors = {n: SENSORS.get(s.kind).Params.model_validate(s.params) for n, s in arm.scenario.sensors.items()}
         records.append(
             {
                 "label": arm.label,
@@ -101,9 +106,18 @@ def arm_records(spec: CampaignSpec) -> list[dict[str, Any]]:
                 "scene": arm.scenario.scene,
                 "sensors": {name: s.kind for name, s in arm.scenario.sensors.items()},
                 "facts": asdict(facts),
+                "params": arm.strategy.params,
+                "robot_params": _in_full(robot),
+                "sensor_params": {name: _in_full(params) for name, params in sensors.items()},
             }
         )
     return records
+
+
+def _in_full(params: BaseModel) -> dict[str, Any]:
+    """Every field of a plugin's params as JSON values, those its dump leaves out at their default included."""
+    dumped = params.model_dump(mode="json")
+    return {name: dumped.get(name, getattr(params, name)) for name in type(params).model_fields}
 
 
 class _Checker:

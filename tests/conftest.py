@@ -132,9 +132,11 @@ def open_carriage(scenario, *, budget_s: float = 10.0, seed: int = 0, label: str
 
 
 def without_noise(scenario):
-    """The scenario with its wrist sensor's noise and bias switched off (its filter kept), other sensors as they are."""
+    """The scenario with its wrist sensor's noise and zero error switched off (its filter kept), other sensors as
+    they are."""
     wrist = scenario.sensors["wrist"]
-    quiet = {**wrist.params, "noise_force_n": 0.0, "noise_moment_nm": 0.0}
+    quiet = {**wrist.params, "noise_force_n": 0.0, "noise_moment_nm": 0.0, "tare_bias_force_n": 0.0,
+             "tare_bias_moment_nm": 0.0}  # fmt: skip
     from pih.config import SensorSpec
 
     sensors = {**scenario.sensors, "wrist": SensorSpec(kind=wrist.kind, **quiet)}

@@ -37,6 +37,7 @@ def test_raw_baseline_replays_every_step_of_the_trial(write_campaign, scenario: 
     assert replay.seconds > 0
 
 
+@pytest.mark.slow  # times real trials with --jobs 1 and 2: ~4 s
 def test_bench_command_reports_every_figure(write_campaign) -> None:
     result = CliRunner().invoke(app, ["bench", str(write_campaign(small_campaign(trials=2))), "--trials", "2"])
     assert result.exit_code == 0, result.output

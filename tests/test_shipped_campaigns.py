@@ -21,9 +21,9 @@ from pih.rows import differing_fields, row_key
 from tests.conftest import REPO
 
 GOLDEN = json.loads((REPO / "tests" / "data" / "golden_rows.json").read_text())
-# the three slowest (CaR's 0.125 ms steps, times 4-5 arms) rerun their first 2 golden trials, the rest all 4:
+# the four slowest (CaR's 0.1 ms steps, times 2-5 arms) rerun their first 2 golden trials, the rest all 4:
 # the suite stays under 5 minutes on 2 cores
-TRIALS = {"car_spiral_baseline": 2, "car_friction": 2, "car_correction_angle": 2}
+TRIALS = {"car_spiral_baseline": 2, "car_friction": 2, "car_correction_angle": 2, "car_vertical": 2}
 pytestmark = pytest.mark.slow
 
 
@@ -71,16 +71,20 @@ def test_rows_equal_the_golden_rows(shipped_run, name: str) -> None:
     assert all(r["status"] in ("ok", "invalid") for r in rows)
 
 
-def test_car_vertical_writes_table_ii_and_figures_14_15_9(shipped_run) -> None:
+def test_car_vertical_writes_table_ii_the_diagnosis_and_figures_14_15_9(shipped_run) -> None:
     run = shipped_run("car_vertical")
     report = (run / "report.md").read_text()
-    assert "### Table II: CaR" in report
-    for row in ("| within 2 mm |", "| within 4 mm |", "| all | 4 |", "| after second correction | 4 |"):
+    for label in ("CaR [error at top]", "CaR [error at tip]"):  # the paper's draw, and the tip-drawn one beside
+        assert f"### Table II: {label}" in report and f"### Why attempts fail: {label}" in report
+    for row in ("| within 2 mm |", "| within 4 mm |", "| all | 2 |", "| after second correction | 2 |"):
         assert row in report
     assert "| 100.0 % | " in report and "| 7.89 |" in report  # the paper's row printed beside
-    assert "this run: 4 trials (the campaign file asks for 200; --trials 4) × 1 arms" in report
+    assert "| lowest rim point over the: " in report
+    assert "this run: 2 trials (the campaign file asks for 200; --trials 2) × 2 arms" in report
     names = {p.name for p in run.glob("*.png")}
-    assert {"fig14-start-CaR.png", "fig15-outcome-CaR.png", "fig9-path-trial-0-CaR.png"} <= names
+    slug = "CaR__error_at_top"
+    assert {f"fig14-start-{slug}.png", f"fig15-outcome-{slug}.png", f"fig9-path-trial-0-{slug}.png",
+            f"contacts-trial-0-{slug}.png"} <= names  # fmt: skip
     rows = pd.read_json(run / "trials.jsonl", lines=True)
     assert rows["status"].eq("ok").all() and (rows["max_penetration_mm"] < 0.01).all()
 
@@ -91,7 +95,8 @@ def test_car_contact_estimation_writes_table_i(shipped_run) -> None:
     assert "### Table I: contact-direction estimate" in report
     for label, paper in (("16 mm, 20 N, 5°", "11.10 | 6.50"), ("16 mm, 10 N, 5°", "18.90"),
                          ("40 mm, 20 N, 5°", "8.70"), ("16 mm, 20 N, 10°", "6.49")):  # fmt: skip
-        assert f"| estimate [{label}] | 4 of 4 |" in report and paper in report
+        assert f"| estimate [{label}] | II-C (ccw and cw averaged) | 4 of 4 |" in report and paper in report
+        assert f"| estimate [{label}] | simplified (III-C: ccw only) | 4 of 4 |" in report
     summary = pd.read_csv(run / "summary.csv")
     assert summary["success_rate"].isna().all()  # a measurement: no success rate to show
 

@@ -31,6 +31,12 @@ robot:                           # what holds the peg (pih.robots)
   approach_gap_mm: 0.5
   touch_force_n: 2.0
   press_ramp_s: 0.1
+  move_speed_mm_s: 2.0           # not stated: one speed for every move of either strategy (spiral, position vector);
+                                 # a spiral pass within 0.04 mm of the axis stays within c for >= 30 ms, while the
+                                 # peg sinks past the edge in ~5 ms at 10 N over 1000 N·s/m: caught, not skipped
+  settle_s: 0.1                  # not stated: the dwell wherever a strategy stops to read the wrist: 5x the 20 ms
+                                 # settling time of the 1e5 N/m servo, then ...
+  measure_window_s: 0.05         # ... 50 samples at 1 kHz averaged (the white noise ~3x down)
 sensors:                         # name -> kind and its keys (pih.sensors)
   wrist:                         # the F/T sensor at the wrist
     kind: wrench
@@ -39,5 +45,8 @@ sensors:                         # name -> kind and its keys (pih.sensors)
     noise_moment_nm: 0.0076      # paper 000, III-A.1
     lowpass_hz: 50.0             # not stated: as in round_60mm
     tare_s: 0.05
+    tare_bias_force_n: 0.0682    # paper 000, III-A.1: ΔF is an accuracy, not only noise: the zero each tare takes is
+                                 # off by up to ±ΔF per axis (hysteresis, drift), uniform within it (GUM type B)
+    tare_bias_moment_nm: 0.0076  # paper 000, III-A.1: likewise within ±ΔM; campaigns/huang_sensor_bias.yaml sweeps it
 validity:
   max_penetration_fraction: 0.2

@@ -1,10 +1,10 @@
 # Position-vector trajectory with the grid-search-tuned SVM (paper 000, III-A.2 and Table 2).
-# The domains, steps and measurement protocol come from the classifier's card (configs/training/huang_circular.yaml).
+# The domains, steps and press come from the classifier's card (configs/training/huang_circular.yaml); the move
+# speed and the settle-and-measure dwell are the robot's (the scenario's robot:), the same as the spiral's.
 name: position_vector
 label: Position vector (GS-SVM)
 params:
   classifier: huang_circular/grid_svm.joblib   # in the models folder; written by: pih train configs/training/huang_circular.yaml
-  move_speed_mm_s: 2.0     # as the spiral: a pass within the clearance lasts long enough for the peg to sink
   drop_mm: 0.2             # hole detected by the axial drop, as for the spiral
   max_classifications: 40  # not stated: ~10x the steps a 0.6 mm start needs; then the trial fails
   insert_timeout_s: 2.0

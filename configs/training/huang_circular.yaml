@@ -18,9 +18,9 @@ domains:
 dataset:
   samples_per_class: 180         # paper 000, III-A.3: 180 per domain
   train_per_class: 150           # paper 000: the first 150 train, the remaining 30 test
-  press_n: 10.0                  # paper 000, IV-B: the 10 N press of its F_z traces
-  settle_s: 0.1                  # not stated: 5x the 20 ms servo settling time at 1e5 N/m
-  window_s: 0.05                 # not stated: 50 samples at 1 kHz average the sensor noise ~3x down
+  press_n: 10.0                  # paper 000, IV-B: the 10 N press of its F_z traces; each sample is read with
+                                 # the scenario's robot dwell (robot.settle_s, robot.measure_window_s), the one
+                                 # the position vector dwells at every step
 features: [mx_tip, my_tip]       # M_x, M_y carried to the tip plane, where D = M/F_z (paper 000, eqs. 2-3):
                                  # friction F_x, F_y ("mainly related to the contact friction") drops out there,
                                  # and F_z is held by the force loop (its spread is only noise)
@@ -32,6 +32,10 @@ searches:
   grid:                          # not stated: log-spaced over the paper's (0, 100], 7 x 7
     C: [0.1, 0.316, 1.0, 3.16, 10.0, 31.6, 100.0]
     gamma: [0.1, 0.316, 1.0, 3.16, 10.0, 31.6, 100.0]
+cv_surface:                      # for the figure only (no search reads it): CV accuracy on the searches' folds over
+  points: 13                     # a 13 x 13 log grid spanning the 7 x 7 grid's [0.1, 100]^2 (4 per decade), with
+  low: 0.1                       # each search's optimum marked: cv_surface.png, cv_surface.csv beside the models
+  high: 100.0
 reference:                       # paper 000, III-A.3 and figure 5: printed beside ours, never used
   ga: {C: 100.0, gamma: 0.66, cv_accuracy: 0.9587, test_accuracy: 0.9389}
   pso: {C: 99.45, gamma: 0.75, cv_accuracy: 0.9347}

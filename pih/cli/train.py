@@ -14,6 +14,7 @@ STAGES = {
     "ga": "GA generations",
     "pso": "PSO iterations",
     "grid": "grid points",
+    "surface": "CV surface points",
     "frames": "training frames",
     "test frames": "held-out frames",
     "epochs": "epochs",
@@ -45,8 +46,9 @@ def train(
     (paper 000, circular stage), or, with `kind: segmentation`, rendered frames and the segmentation net
     (square stage; needs the vision extra).
 
-    Deterministic from the file's seed. Writes dataset.csv and <method>_svm.joblib with a .json card each, or
-    segnet.eqx and its card, into the file's `out` folder inside the models folder (--models, $PIH_MODELS,
+    Deterministic from the file's seed. Writes dataset.csv and <method>_svm.joblib with a .json card each (and,
+    if the file asks, cv_surface.png: the CV accuracy over (C, g) with each search's optimum), or segnet.eqx and
+    its card, into the file's `out` folder inside the models folder (--models, $PIH_MODELS,
     else the project's models/).
 
     Example: pih train configs/training/huang_circular.yaml
@@ -102,6 +104,7 @@ def _train_classifiers(spec, target, source, jobs, progress, on_progress, bars) 
     from rich.table import Table
     from rich.text import Text
 
+    from pih.learn.surface import SURFACE_PNG
     from pih.learn.train import comparison, train_models
     from pih.run.executors import default_jobs
 
@@ -120,4 +123,6 @@ def _train_classifiers(spec, target, source, jobs, progress, on_progress, bars) 
                  _pct(row["paper_cv_accuracy"]), _pct(row["paper_test_accuracy"])]  # fmt: skip
         table.add_row(*(Text(c) for c in cells))
     stdout.print(table)
+    if spec.cv_surface is not None:
+        typer.echo(f"CV-accuracy surface with each search's optimum: {target / SURFACE_PNG}")
     typer.echo(str(target))

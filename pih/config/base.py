@@ -10,7 +10,7 @@ import hashlib
 import json
 from typing import Annotated, Any
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
 
 
 class Strict(BaseModel):
@@ -39,6 +39,12 @@ class ModelFile:
 
     def __repr__(self) -> str:
         return "ModelFile()"
+
+
+def added_key(default: Any) -> Any:
+    """The field default of a key added to a spec after specs were first hashed: left out of the dump while it holds
+    `default`, so a spec that does not state it keeps the hash its model cards and run directories recorded."""
+    return Field(default=default, exclude_if=lambda value: value == default)
 
 
 def deep_merge(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str, Any]:

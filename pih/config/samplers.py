@@ -105,9 +105,15 @@ UNION_TAGS = frozenset(
 
 
 class InitialErrorSpec(Strict):
-    """How each trial's starting error is drawn; the same draw is used for every strategy."""
+    """How each trial's starting error is drawn; the same draw is used for every strategy.
+
+    `position_at` says which point of the peg the position error is drawn for: its tip (the end that meets the
+    hole) or its top (the robot side, a peg length up its axis). They differ once the peg is tilted: paper 001
+    draws and bins the error "based on the top position of the peg" (III-D).
+    """
 
     position: PositionError
+    position_at: Literal["tip", "top"] = "tip"
     orientation: OrientationError | None = None
     deflection: UniformDeflection | None = None  # a sixth joint's turn off registration (keyed square stage)
     light: LightChoice | None = None  # the cameras' light condition

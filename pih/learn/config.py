@@ -15,13 +15,13 @@ HyperValue = Annotated[float, Field(gt=0, le=100)]
 
 
 class DatasetSpec(Strict):
-    """F/T samples per class: the first `train_per_class` train, the rest test (paper 000: 180 = 150 + 30)."""
+    """F/T samples per class: the first `train_per_class` train, the rest test (paper 000: 180 = 150 + 30),
+    each read under `press_n`; the settle-and-measure dwell is the scenario's robot's (`robot.settle_s`,
+    `robot.measure_window_s`), the one every strategy on it uses."""
 
     samples_per_class: PositiveInt = 180
     train_per_class: PositiveInt = 150
     press_n: PositiveFloat = 10.0
-    settle_s: PositiveFloat = 0.1
-    window_s: PositiveFloat = 0.05
 
     @model_validator(mode="after")
     def _split(self) -> DatasetSpec:
@@ -59,6 +59,21 @@ class Searches(Strict):
     grid: GridSearch | None = None
 
 
+class SurfaceSpec(Strict):
+    """A `points` x `points` log grid over [low, high]^2 of (C, gamma) whose CV accuracy `pih train` draws with
+    each search's optimum marked: a figure only, which no search reads."""
+
+    points: Annotated[int, Field(ge=2, le=50)] = 13
+    low: HyperValue = 0.1
+    high: HyperValue = 100.0
+
+    @model_validator(mode="after")
+    def _ordered(self) -> SurfaceSpec:
+        if not self.low < self.high:
+            raise ValueError(f"need low < high (got low {self.low}, high {self.high})")
+        return self
+
+
 class ReferenceModel(Strict):
     """The paper's reported search result for one method, printed beside ours."""
 
@@ -80,5 +95,6 @@ class TrainingSpec(Strict):
     features: Annotated[list[Feature], Field(min_length=1)] = ["mx_tip", "my_tip"]
     cv_folds: Annotated[int, Field(ge=2)] = 5
     searches: Searches
+    cv_surface: SurfaceSpec | None = None
     out: str
     reference: dict[Literal["ga", "pso", "grid"], ReferenceModel] = {}

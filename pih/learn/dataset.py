@@ -42,7 +42,7 @@ def collect_sample(task: SampleTask) -> dict:
         raise TypeError(f"dataset collection presses with a carriage; this scenario has a {carriage.name}")
     carriage.place({"x_mm": x, "y_mm": y})
     touched = carriage.touch_down(task.dataset.press_n)
-    wrench = press_and_measure(carriage, task.dataset)
+    wrench = press_and_measure(carriage, task.dataset.press_n)
     return {
         "label": task.label, "index": task.index, "seed": task.seed, "x_mm": x, "y_mm": y, "touched": touched,
         **wrench_features(wrench, lever_m=carriage.facts.sensor_height_m),

@@ -1,7 +1,8 @@
 """The measurement protocol shared by dataset collection and the position-vector strategy.
 
 A classifier is only as good as the match between how its samples were taken and how it is queried, so
-both go through this one function: hold the press for the settle time, then average a sensor window.
+both go through this one function: comply, then the robot's own settle-and-measure dwell (the scenario's
+`robot.settle_s` and `robot.measure_window_s`, the same for every strategy on that robot) under the press.
 """
 
 from __future__ import annotations
@@ -10,24 +11,19 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from pih.learn.config import WRENCH_COMPONENTS, DatasetSpec
+from pih.learn.config import WRENCH_COMPONENTS
 from pih.sim.robots.carriage import Carriage
 from pih.sim.sensors.wrench import moments_at_tip
 
 
-def press_and_measure(
-    rig: Carriage, protocol: DatasetSpec, until: Callable[[], bool] | None = None
-) -> np.ndarray | None:
-    """Mean wrench after complying in the plane and settling under the press; None if `until` fired.
+def press_and_measure(rig: Carriage, press_n: float, until: Callable[[], bool] | None = None) -> np.ndarray | None:
+    """Mean wrench after complying in the plane and the robot's dwell under `press_n`; None if `until` fired.
 
     Complying first lets go of the lateral force a move leaves locked in by friction, so what is read is
     the normal contact load.
     """
     rig.comply()
-    if rig.press(protocol.press_n, protocol.settle_s, until=until):
-        return None
-    wrench = rig.measure(protocol.window_s)
-    return None if until is not None and until() else wrench
+    return rig.settle_and_measure(press_n, until=until)
 
 
 def wrench_features(wrench: np.ndarray, *, lever_m: float) -> dict[str, float]:

@@ -18,9 +18,10 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from pydantic import Field, NonNegativeInt, PositiveFloat, PositiveInt, model_validator
 
-from pih.config import LimitsSpec, ScenarioSpec, Strict, spec_hash
+from pih.config import LimitsSpec, ScenarioSpec, Strict
 from pih.run.provenance import code_version
 from pih.seeding import error_rng
+from pih.sim.conditions import trained_hash
 from pih.sim.robots.carriage import Carriage
 from pih.sim.sensors.camera import Camera
 from pih.trial import open_rig, place
@@ -164,7 +165,7 @@ def train_segmentation(spec: SegmentationTrainingSpec, *, out: Path, source: str
         "method": "segmentation",
         "training_config": source,
         "training": spec.model_dump(mode="json"),
-        "scenario_hash": spec_hash(spec.scenario),
+        "scenario_hash": trained_hash(spec.scenario),
         "classes": CLASSES,
         "dataset": {
             "seed": spec.seed,

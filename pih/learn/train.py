@@ -10,12 +10,14 @@ from typing import Any
 
 import pandas as pd
 
-from pih.config import spec_hash
 from pih.learn.artifact import save_model
 from pih.learn.config import TrainingSpec
 from pih.learn.dataset import collect_dataset, split
 from pih.learn.search import Fitness, SearchResult, ga_search, grid_search, pso_search, svm_pipeline
+from pih.learn.surface import cv_surface, write_surface
 from pih.run.provenance import code_version
+from pih.sim.conditions import trained_hash
+from pih.sim.robots.carriage import CarriageParams
 
 METHOD_NAMES = {"ga": "GA-SVM", "pso": "PSO-SVM", "grid": "GS-SVM"}
 TrainingProgress = Callable[[str, int, int], None]
@@ -33,8 +35,9 @@ def train_models(
 ) -> tuple[pd.DataFrame, list[TrainedModel]]:
     """Build the dataset and every configured search's model into `out`; return the dataset and models.
 
-    `progress(stage, done, total)` hears each collected sample ("samples") and each generation, iteration or
-    grid point of the searches ("ga", "pso", "grid").
+    `progress(stage, done, total)` hears each collected sample ("samples"), each generation, iteration or
+    grid point of the searches ("ga", "pso", "grid"), and each point of the CV surface ("surface"), which the
+    training file may ask for (`cv_surface:`; written as cv_surface.csv and cv_surface.png in `out`).
     """
 
     def reporter(stage: str) -> Callable[[int, int], None] | None:
@@ -62,6 +65,8 @@ def train_models(
         path = out / f"{result.method}_svm.joblib"
         save_model(path, model, _card(spec, result, accuracy, dataset, source))
         models.append(TrainedModel(result, accuracy, path))
+    if spec.cv_surface is not None:  # after the searches, so their evaluation counts are their own
+        write_surface(spec, cv_surface(fitness, spec.cv_surface, on_step=reporter("surface")), results, out)
     return dataset, models
 
 
@@ -70,9 +75,9 @@ def _card(spec: TrainingSpec, result: SearchResult, test_accuracy: float, data: 
         "method": result.method,
         "training_config": source,
         "training": spec.model_dump(mode="json"),
-        "scenario_hash": spec_hash(spec.scenario),
+        "scenario_hash": trained_hash(spec.scenario),
         "domains": spec.domains.model_dump(mode="json"),
-        "measurement": spec.dataset.model_dump(mode="json"),
+        "measurement": measurement(spec),
         "features": list(spec.features),
         "dataset": {
             "seed": spec.seed,
@@ -89,6 +94,13 @@ def _card(spec: TrainingSpec, result: SearchResult, test_accuracy: float, data: 
         "evaluations": result.evaluations,
         "code": code_version(),
     }
+
+
+def measurement(spec: TrainingSpec) -> dict[str, float]:
+    """How each sample was read: the press, and the robot's settle-and-measure dwell from the training scenario
+    (the dwell is in the scenario's hash, so a strategy querying the model dwells the same)."""
+    robot = CarriageParams.model_validate(spec.scenario.robot.params)
+    return {"press_n": spec.dataset.press_n, "settle_s": robot.settle_s, "measure_window_s": robot.measure_window_s}
 
 
 def comparison(spec: TrainingSpec, models: list[TrainedModel]) -> list[dict[str, Any]]:

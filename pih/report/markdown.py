@@ -61,7 +61,7 @@ def run_facts(view: RunView) -> list[str]:
         f"- seed {campaign['seed']}, scenario `{campaign['scenario']['name']}`",
         f"- code {code.get('version')} ({commit}), mujoco {manifest.get('versions', {}).get('mujoco')}",
         f"- {TIMES_NOTE}; success is ground truth, as the scene defines it (a fixed hole: the peg at depth within"
-        " the clearance)",
+        " the clearance); where a paper judges success its own way, its section shows that beside it (CaR: Table II)",
     ]
 
 

@@ -23,6 +23,15 @@ class ArmInfo:
     variant: str | None = None
     inserts: bool = True
     facts: dict[str, float] = field(default_factory=dict)
+    params: dict[str, Any] = field(default_factory=dict)  # the strategy's, the variant's merged in
+    robot_params: dict[str, Any] = field(default_factory=dict)  # in full, defaults included
+    sensor_params: dict[str, dict[str, Any]] = field(default_factory=dict)  # per sensor name, in full
+
+    @property
+    def base_label(self) -> str:
+        """The strategy's label without the variant's suffix (`Archimedes spiral [p·v 0.04]` → `Archimedes spiral`)."""
+        suffix = f" [{self.variant}]"
+        return self.label.removesuffix(suffix) if self.variant else self.label
 
     def fact_mm(self, name: str) -> float | None:
         """A scene fact in millimetres (`radial_clearance` → facts['radial_clearance_m'] / 1e-3), if recorded."""
@@ -34,7 +43,16 @@ def arms_of(manifest: dict[str, Any]) -> list[ArmInfo]:
     """The run's arms in campaign order; a manifest from before arms were recorded gives labels only."""
     if manifest.get("arms"):
         return [
-            ArmInfo(a["label"], a["strategy"], a.get("variant"), bool(a.get("inserts", True)), a.get("facts") or {})
+            ArmInfo(
+                a["label"],
+                a["strategy"],
+                a.get("variant"),
+                bool(a.get("inserts", True)),
+                a.get("facts") or {},
+                a.get("params") or {},
+                a.get("robot_params") or {},
+                a.get("sensor_params") or {},
+            )
             for a in manifest["arms"]
         ]
     campaign = manifest["campaign"]

@@ -7,6 +7,7 @@ from pih.errors import InputError
 from pih.registry import close_matches
 from pih.sampling import sample_initial_error
 from pih.seeding import error_rng, trial_seed
+from pih.sim.scenes import SCENES
 from pih.trial import TrialTask
 
 
@@ -14,12 +15,13 @@ def plan(spec: CampaignSpec, *, strategies: list[str] | None = None) -> list[Tri
     """Trials × arms, trial-major; trial i's starting error is drawn once per arm from the same stream."""
     chosen = select_strategies(spec, strategies)
     arms = [arm for arm in spec.arms() if arm.label in chosen]
+    peg_mm = {arm.label: SCENES.get(arm.scenario.scene).facts(arm.scenario).peg_length_m * 1e3 for arm in arms}
     tasks = []
     for trial in range(spec.trials):
         seed = trial_seed(spec.seed, trial)
         trace = trial in spec.trace_trials
         for arm in arms:  # every arm draws from the same stream: the same start wherever their errors agree
-            error = sample_initial_error(arm.initial_error, error_rng(seed), trial)
+            error = sample_initial_error(arm.initial_error, error_rng(seed), trial, peg_length_mm=peg_mm[arm.label])
             strategy = arm.strategy.model_copy(update={"label": arm.label})
             tasks.append(TrialTask(trial, seed, strategy, error, arm.scenario, spec.limits, trace, arm.variant))
     return tasks

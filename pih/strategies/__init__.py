@@ -16,9 +16,10 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from pih.config import CampaignSpec, Strict, spec_hash
+from pih.config import CampaignSpec, Strict
 from pih.errors import ModelFileError
 from pih.registry import Registry
+from pih.sim.conditions import trained_hash
 from pih.sim.robots import Robot
 
 
@@ -60,14 +61,20 @@ class Strategy(ABC):
 
 
 def require_trained_on(card: dict[str, Any], campaign: CampaignSpec, path: Path, what: str) -> None:
-    """Refuse a model whose card says it was trained on another scenario than the campaign's (its hash)."""
-    now = spec_hash(campaign.scenario)
+    """Refuse a model whose card says it was trained on another scenario than the campaign's (its hash).
+
+    The hash leaves out the keys that describe the test's conditions (`pih.sim.conditions`: the robot's move
+    speed, which no training sample moves at, and the wrench sensor's zero error on the day), so a sweep over them
+    tests the models trained once; any other difference refuses the model.
+    """
+    now = trained_hash(campaign.scenario)
     if card["scenario_hash"] != now:
         raise ModelFileError(
             path,
             f"{what} {path} was trained on another scenario: {card['training']['scenario']['name']!r} with hash "
             f"{card['scenario_hash'][:12]}, while this campaign's {campaign.scenario.name!r} resolves to {now[:12]} "
-            "(a geometry, physics, robot or sensor setting differs)",
+            "(a geometry, physics, robot or sensor setting differs; the move speed and the sensor's zero error are "
+            "not compared)",
         )
 
 

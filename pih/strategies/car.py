@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 from pydantic import Field, NonNegativeInt, PositiveFloat
 
 from pih.sim.robots.carriage import Carriage
+from pih.sim.sensors.wrench import moments_at_tip
 from pih.strategies import Outcome, Strategy, StrategyParams
 
 MM = 1e-3
@@ -17,9 +19,11 @@ MM = 1e-3
 class CaRParams(StrategyParams):
     press_n: PositiveFloat = 10.0
     free_band_n: PositiveFloat = 1.0
+    free_window_s: PositiveFloat = 0.05
     spin_speed_deg_s: PositiveFloat = 180.0
     spin_turn_deg: PositiveFloat = 60.0
     estimate_after_s: PositiveFloat = 0.1
+    sensor_to_joint_mm: PositiveFloat = 95.7
     correction_deg: float = Field(default=3.0, ge=0)
     max_corrections: NonNegativeInt = 2
     retract_mm: PositiveFloat = 2.0
@@ -30,33 +34,55 @@ class CaRParams(StrategyParams):
     settle_timeout_s: PositiveFloat = 1.0
 
 
-def contact_direction(moment_before: np.ndarray, moment_after: np.ndarray) -> np.ndarray:
-    """Unit vector toward the contact, from (M_x, M_y) at contact and shortly into a counterclockwise turn.
+def joint_moments(wrench: np.ndarray, sensor_to_joint_m: float) -> np.ndarray:
+    """(M_x, M_y) about the flexible joint, `sensor_to_joint_m` below the sensor on the tool axis: paper 001
+    (II-A) converts the sensor's force and torque to the joint before estimating anything. M_J = M + (0, 0, L) × F,
+    the same transfer as to the tip plane, at the joint's lever."""
+    return np.array(moments_at_tip(wrench, lever_m=sensor_to_joint_m))
 
-    The paper's simplified estimate: the peg's movement is read from the change in the wrist moments (a
-    lateral load F on the tool at lever h reads as M = (h F_y, −h F_x), so the movement is along
-    (−ΔM_y, ΔM_x)), and while turning counterclockwise the contact lies on the left of that movement.
+
+def contact_direction(
+    moment_before: np.ndarray, moment_after: np.ndarray, *, counterclockwise: bool = True
+) -> np.ndarray:
+    """Unit vector toward the contact, from (M_x, M_y) before and shortly into a turn (paper 001, II-C, III-C).
+
+    The peg's movement is read from the change in the moments (a lateral load F on the tool at lever h reads
+    as M = (h F_y, −h F_x), so the movement is along (−ΔM_y, ΔM_x)). A peg turning counterclockwise about a
+    contact on its rim moves with the contact on its left (its centre's velocity is ω ẑ × (centre − contact));
+    turning clockwise, on its right.
     """
     change = np.asarray(moment_after) - np.asarray(moment_before)
     movement = np.array([-change[1], change[0]])
-    left = np.array([-movement[1], movement[0]])
-    norm = np.linalg.norm(left)
-    return left / norm if norm > 0 else left
+    side = np.array([-movement[1], movement[0]]) if counterclockwise else np.array([movement[1], -movement[0]])
+    norm = np.linalg.norm(side)
+    return side / norm if norm > 0 else side
+
+
+def azimuth_deg(direction: np.ndarray) -> float:
+    """Azimuth (degrees) of a planar direction; NaN for a zero vector (no movement was seen)."""
+    if not np.any(direction):
+        return math.nan
+    return math.degrees(math.atan2(direction[1], direction[0]))
 
 
 class CaR(Strategy):
     """Press, turn the peg counterclockwise then clockwise; if it did not slip in, tilt away from the contact.
 
     Each attempt: touch down, press with `press_n` and hold the height; turn `spin_turn_deg` counterclockwise,
-    then twice that clockwise (through the start to as far the other way), watching the axial reading: within
-    `free_band_n` of the free reading f_free means the joint let go of its stored press and the peg slipped in
-    (paper 001, III-C); the peg is then pushed to depth.
-    On failure, the contact direction is estimated from the moments at contact and `estimate_after_s` into
-    the counterclockwise turn; the peg is withdrawn, the wrist tilted `correction_deg` away from the
-    contact, and the next attempt starts. At most `max_corrections` corrections. Randomised: the start
-    position and tilt (by the campaign) and the sensor noise. Success (judged by the rig): tip below the
-    insertion depth within the clearance of the hole axis. Rows record the attempt that succeeded, every
-    contact-direction estimate, and the depth of each release that stalled short of the insertion depth.
+    then twice that clockwise (through the start to as far the other way), watching the axial reading. The
+    paper's success (001, III-C): the reading comes within `free_band_n` of f_free while turning (the joint let
+    go of its stored press: the peg slipped in); the peg is then pushed to depth and the gripper's own height
+    must confirm it went `drop_mm` down. A peg that falls in at touch-down is confirmed the same way.
+    On failure, the contact direction is estimated with the paper's simplified method (III-C): the moments at
+    the flexible joint at contact and `estimate_after_s` into the counterclockwise turn; the peg is withdrawn,
+    the wrist tilted `correction_deg` away from the contact, f_free measured again in free space (as the paper
+    measures it after the errors are applied), and the next attempt starts. An attempt that released before
+    its estimate was taken (and was not confirmed) has no estimate: the wrist keeps its tilt and the next
+    attempt presses again, rather than reuse an estimate from another pose. At most `max_corrections`.
+    Randomised: the start (by the campaign) and the sensor noise. Success (judged by the rig): tip below the
+    insertion depth within the clearance of the hole axis. Rows: `released_attempt` (the paper's success),
+    and per attempt the wrist's tilt, its estimate, release and confirmation, and the ground-truth contact
+    state at the start of the turn (sim.contact_state) for the report's diagnosis.
     """
 
     name = "car"
@@ -66,46 +92,69 @@ class CaR(Strategy):
 
     def run(self, rig: Carriage, rng: np.random.Generator) -> Outcome:
         p = self.params
-        f_free = float(rig.measure(0.05)[2])
         speed = math.radians(p.spin_speed_deg_s)
         turn_s = p.spin_turn_deg / p.spin_speed_deg_s
-        estimates: list[float] = []
+        lever = p.sensor_to_joint_mm * MM
+        attempts: list[dict[str, Any]] = []
         info = rig.notes
-        stalls: list[float] = []  # depth (mm) where a released peg stopped short of the insertion depth
-        info.update(f_free_n=f_free, attempts=0, success_attempt=None, estimates_deg=estimates, stalled_mm=stalls)
+        info.update(attempts=attempts, released_attempt=None, releases=0)
+        f_free = float(rig.measure(p.free_window_s)[2])
+        taught = rig.mount_height() - rig.params.approach_gap_mm * MM  # the mount where the tip meets the surface
 
-        def released() -> bool:
-            return abs(rig.wrench()[2] - f_free) <= p.free_band_n
+        for number in range(1, p.max_corrections + 2):
+            tilt_deg = math.degrees(float(np.linalg.norm(rig.commanded_tilt())))
+            record: dict[str, Any] = {"attempt": number, "f_free_n": f_free, "wrist_tilt_deg": tilt_deg,
+                                      "direct": False, "estimate_deg": None, "released": None,
+                                      "confirmed": False}  # fmt: skip
 
-        for attempt in range(1, p.max_corrections + 2):
-            info["attempts"] = attempt
-            slipped = not rig.touch_down(p.press_n) or self._turn(rig, speed, turn_s, released, estimates)
-            if slipped:
-                if rig.insert(p.press_n, p.insert_timeout_s) and rig.axial_travel() >= p.drop_mm * MM:
-                    info["success_attempt"] = attempt
+            def released(f_free: float = f_free) -> bool:
+                return abs(rig.wrench()[2] - f_free) <= p.free_band_n
+
+            attempts.append(record)
+            if not rig.touch_down(p.press_n):
+                record["direct"] = True
+                reference = taught
+            else:
+                settle_and_hold(rig, p.press_n, p.free_band_n / 2, p.settle_timeout_s)
+                reference = rig.mount_height()
+                record["start_s"] = rig.time
+                record.update(rig.true_contact_state())  # ground truth, for the report's diagnosis only
+                record["released"] = self._turn(rig, speed, turn_s, lever, released, record)
+            if record["direct"] or record["released"]:
+                info["releases"] += not record["direct"]
+                rig.insert(p.press_n, p.insert_timeout_s)
+                record["gripper_travel_mm"] = (reference - rig.mount_height()) / MM
+                record["confirmed"] = record["gripper_travel_mm"] >= p.drop_mm
+                if record["confirmed"]:
+                    info["released_attempt"] = number
                     info["found_at_s"] = rig.time
                     return Outcome(True, "", info)
-                stalls.append((rig.facts.surface_z_m - rig.tip_z()) / MM)
-            if attempt > p.max_corrections:
+            if number > p.max_corrections:
                 break
             rig.retract(p.retract_mm * MM, p.retract_force_n, timeout_s=2.0)
-            if estimates:
-                away = -np.array([math.cos(math.radians(estimates[-1])), math.sin(math.radians(estimates[-1]))])
+            if record["estimate_deg"] is not None:
+                a = math.radians(record["estimate_deg"])
+                away = -np.array([math.cos(a), math.sin(a)])
                 rig.tilt_to(rig.commanded_tilt() + math.radians(p.correction_deg) * away, p.tilt_time_s)
-        stalled = f"; released but stalled short of the depth {len(stalls)}x" if stalls else "; never released"
-        return Outcome(False, f"not inserted after {info['attempts']} CaR attempts{stalled}", info)
+            # the tilt moves the tool's weight along the sensor axis by m·g·(1 − cos Δ), 6 mN for 3° here: far
+            # under the 1 N band, but the paper's order is errors first, then f_free
+            f_free = float(rig.measure(p.free_window_s)[2])
+        unconfirmed = info["releases"]
+        why = f"; {unconfirmed} release(s) the gripper's height did not confirm" if unconfirmed else "; never released"
+        return Outcome(False, f"not inserted after {len(attempts)} CaR attempts{why}", info)
 
-    def _turn(self, rig: Carriage, speed: float, turn_s: float, released, estimates: list[float]) -> bool:
-        """Counterclockwise then clockwise; True when the press was released. Records the contact estimate."""
+    def _turn(self, rig: Carriage, speed: float, turn_s: float, lever: float, released: Callable[[], bool],
+              record: dict[str, Any]) -> str | None:  # fmt: skip
+        """Counterclockwise then clockwise; the turn ("ccw", "cw") in which the press was released, or None.
+        Records the contact estimate (simplified method) when the release did not come first."""
         p = self.params
-        settle_and_hold(rig, p.press_n, p.free_band_n / 2, p.settle_timeout_s)
-        estimate, slipped = estimate_contact(rig, speed, p.estimate_after_s, until=released)
+        estimate, slipped = estimate_contact(rig, speed, p.estimate_after_s, lever, until=released)
         if slipped:
-            return True
-        estimates.append(estimate)
-        return rig.spin(speed, turn_s - p.estimate_after_s, until=released) or rig.spin(
-            -speed, 2 * turn_s, until=released
-        )
+            return "ccw"
+        record["estimate_deg"] = None if math.isnan(estimate) else estimate
+        if rig.spin(speed, turn_s - p.estimate_after_s, until=released):
+            return "ccw"
+        return "cw" if rig.spin(-speed, 2 * turn_s, until=released) else None
 
 
 def settle_and_hold(rig: Carriage, force_n: float, tolerance_n: float, timeout_s: float) -> None:
@@ -119,12 +168,28 @@ def settle_and_hold(rig: Carriage, force_n: float, tolerance_n: float, timeout_s
 
 
 def estimate_contact(
-    rig: Carriage, speed_rad_s: float, after_s: float, until: Callable[[], bool] | None = None
+    rig: Carriage, speed_rad_s: float, after_s: float, lever_m: float, until: Callable[[], bool] | None = None
 ) -> tuple[float, bool]:
-    """Turn counterclockwise for `after_s` and estimate the contact azimuth (degrees) from the wrist moments
-    before and after (paper 001, III-C); the flag says `until` fired first (then there is no estimate)."""
-    before = rig.wrench()[3:5].copy()
+    """The paper's simplified estimate (001, III-C): turn counterclockwise for `after_s`; the contact azimuth
+    (degrees) from the moments at the flexible joint (`lever_m` below the sensor) before and after. The flag
+    says `until` fired first (then there is no estimate)."""
+    before = joint_moments(rig.wrench(), lever_m)
     if rig.spin(speed_rad_s, after_s, until=until):
         return math.nan, True
-    direction = contact_direction(before, rig.wrench()[3:5])
-    return math.degrees(math.atan2(direction[1], direction[0])), False
+    return azimuth_deg(contact_direction(before, joint_moments(rig.wrench(), lever_m))), False
+
+
+def estimate_contact_both_ways(rig: Carriage, speed_rad_s: float, after_s: float, lever_m: float) -> dict[str, float]:
+    """The II-C method (paper 001, Fig. 6): a slight counterclockwise turn, then a slight clockwise one, each
+    `after_s` long; each gives the direction orthogonal to its movement (left of it counterclockwise, right of
+    it clockwise), and the estimate is their average. Also returns each turn's own estimate (degrees); the
+    counterclockwise one is the simplified method of III-C."""
+    start = joint_moments(rig.wrench(), lever_m)
+    rig.spin(speed_rad_s, after_s)
+    middle = joint_moments(rig.wrench(), lever_m)
+    rig.spin(-speed_rad_s, after_s)
+    end = joint_moments(rig.wrench(), lever_m)
+    ccw = contact_direction(start, middle, counterclockwise=True)
+    cw = contact_direction(middle, end, counterclockwise=False)
+    return {"estimate_deg": azimuth_deg(ccw + cw), "estimate_ccw_deg": azimuth_deg(ccw),
+            "estimate_cw_deg": azimuth_deg(cw)}  # fmt: skip

@@ -11,7 +11,6 @@ from pydantic import PositiveFloat, PositiveInt
 
 from pih.config import CampaignSpec, ModelFile
 from pih.learn.artifact import load_model, read_card
-from pih.learn.config import DatasetSpec
 from pih.learn.domains import DomainSpec, domain_of, feed
 from pih.learn.protocol import feature_vector, press_and_measure
 from pih.sim.robots.carriage import Carriage
@@ -22,7 +21,6 @@ MM = 1e-3
 
 class PositionVectorParams(StrategyParams):
     classifier: Annotated[str, ModelFile()]  # relative to the models folder (--models, $PIH_MODELS, models/)
-    move_speed_mm_s: PositiveFloat = 2.0
     drop_mm: PositiveFloat = 0.2
     max_classifications: PositiveInt = 40
     insert_timeout_s: PositiveFloat = 2.0
@@ -34,13 +32,16 @@ class PositionVector(Strategy):
     """Press, measure the wrench, let a trained classifier name the deviation domain, step by its feed.
 
     Each step moves the peg by the domain's feed step (D_L, D_S, D_0) along its feed azimuth (δi, δj)
-    while pressing; the hole is found when the peg drops `drop_mm` (checked during every settle, window and
-    move), then the peg is pushed to depth. The row also says whether the reading at depth is under the
-    paper's completion thresholds (F ≤ 0.10 N, M ≤ 0.01 N·m), a criterion the paper uses and pih reports.
-    Randomised: the start (by the campaign) and the sensor noise.
+    while pressing, at the robot's move speed; each reading is the robot's settle-and-measure dwell (both from
+    the scenario's `robot:`, as for every strategy on it); the hole is found when the peg drops `drop_mm`
+    (checked during every settle, window and move), then the peg is pushed to depth. The row also says whether
+    the reading at depth is under the paper's completion thresholds (F ≤ 0.10 N, M ≤ 0.01 N·m), a criterion the
+    paper uses and pih reports.
+    Randomised: the start (by the campaign) and the sensor's noise and zero error.
     Success (judged by the rig): tip below the insertion depth, within the clearance of the hole axis.
     The row records every prediction beside the true domain (known in simulation) for the accuracy column.
-    The measurement protocol and domains are the classifier card's, so queries match training.
+    The press force and domains are the classifier card's and the dwell the scenario's (in the hash the card
+    must match), so queries match training.
     """
 
     name = "position_vector"
@@ -57,7 +58,8 @@ class PositionVector(Strategy):
         card = read_card(Path(p.classifier))
         model = load_model(p.classifier, card["sha256"])
         domains = DomainSpec.model_validate(card["domains"])
-        protocol = DatasetSpec.model_validate(card["measurement"])
+        press_n = float(card["measurement"]["press_n"])
+        speed_m_s = rig.params.move_speed_mm_s * MM
 
         def caught() -> bool:
             return rig.axial_travel() >= p.drop_mm * MM
@@ -67,11 +69,11 @@ class PositionVector(Strategy):
         distances: list[float] = []
         info = rig.notes
         info.update(classifications=0, correct=0, predicted=predicted, true=truth, rho_mm=distances)
-        if rig.touch_down(protocol.press_n):
+        if rig.touch_down(press_n):
             while True:
                 if len(predicted) >= p.max_classifications:
                     return Outcome(False, f"no drop after {p.max_classifications} classifications", info)
-                wrench = press_and_measure(rig, protocol, until=caught)
+                wrench = press_and_measure(rig, press_n, until=caught)
                 if wrench is None:
                     break
                 features = feature_vector(wrench, card["features"], lever_m=rig.facts.sensor_height_m)
@@ -85,10 +87,10 @@ class PositionVector(Strategy):
                 if step > 0:
                     a = math.radians(azimuth)
                     goal = rig.commanded_xy() + step * MM * np.array([math.cos(a), math.sin(a)])
-                    if rig.move_to(goal, p.move_speed_mm_s * MM, until=caught):
+                    if rig.move_to(goal, speed_m_s, until=caught):
                         break
         info["found_at_s"] = rig.time
-        inserted = rig.insert(protocol.press_n, p.insert_timeout_s)
+        inserted = rig.insert(press_n, p.insert_timeout_s)
         force, moment = (float(np.linalg.norm(part)) for part in np.split(rig.wrench(), 2))
         info.update(completion_force_n=force, completion_moment_nm=moment)
         info["completion_thresholds_met"] = force <= p.completion_force_n and moment <= p.completion_moment_nm

@@ -15,7 +15,7 @@ MM = 1e-3
 
 class SpiralParams(StrategyParams):
     pitch_mm: PositiveFloat = 0.08
-    speed_mm_s: PositiveFloat = 2.0
+    speed_mm_s: PositiveFloat | None = None  # None: the robot's move speed (the scenario's robot.move_speed_mm_s)
     press_n: PositiveFloat = 10.0
     max_radius_mm: PositiveFloat = 1.0
     drop_mm: PositiveFloat = 0.2
@@ -47,8 +47,11 @@ def archimedes_spiral(
 class Spiral(Strategy):
     """Press the peg on the surface and trace an Archimedes spiral around the start until it drops in.
 
-    Randomised: only the start (by the campaign) and the sensor noise. The hole is detected by the peg
-    dropping `drop_mm` along the insertion axis (in-plane force thresholds are unreliable on a ring of
+    It moves at the robot's move speed unless `speed_mm_s` says otherwise, and never stops to read the sensor
+    (the drop is watched every step), so the robot's settle-and-measure dwell never applies to it; a start d from
+    the hole is passed after about π·d²/(p·v) seconds.
+    Randomised: only the start (by the campaign) and the sensor's noise and zero error. The hole is detected by
+    the peg dropping `drop_mm` along the insertion axis (in-plane force thresholds are unreliable on a ring of
     boxes, DESIGN.md 5); the peg is then let comply in the plane and pushed to the insertion depth.
     Success (judged by the rig): tip below the insertion depth, within the clearance of the hole axis.
     """
@@ -62,7 +65,7 @@ class Spiral(Strategy):
         if rig.touch_down(p.press_n):
             path, velocity = archimedes_spiral(
                 pitch_m=p.pitch_mm * MM,
-                speed_m_s=p.speed_mm_s * MM,
+                speed_m_s=(p.speed_mm_s or rig.params.move_speed_mm_s) * MM,
                 dt_s=rig.dt,
                 max_radius_m=p.max_radius_mm * MM,
             )

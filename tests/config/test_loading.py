@@ -183,7 +183,7 @@ def test_a_recursive_alias_is_refused(write_campaign, tmp_path: Path) -> None:
     [
         ({"max_radius_mm": True}, "max_radius_mm", "(got True)"),
         ({"pitch_mm": "0.09"}, "pitch_mm", "(got '0.09')"),
-        ({"speed_mm_s": None}, "speed_mm_s", "(got None)"),
+        ({"press_n": None}, "press_n", "(got None)"),  # (speed_mm_s may be null: the robot's move speed)
     ],
 )
 def test_numbers_must_be_numbers(write_campaign, tmp_path: Path, override: dict, key: str, shown: str) -> None:

@@ -27,7 +27,7 @@ def test_each_strategy_runs_once_per_variant_with_its_overrides(write_campaign) 
     assert [a.label for a in arms] == [f"Archimedes spiral [{v}]" for v in ("low", "fast", "wide")]
     low, fast, wide = arms
     assert low.scenario.geometry["friction"] == 0.1 and fast.scenario.geometry["friction"] == 0.3
-    assert fast.strategy.params["speed_mm_s"] == 4.0 and low.strategy.params["speed_mm_s"] == 2.0
+    assert fast.strategy.params["speed_mm_s"] == 4.0 and low.strategy.params["speed_mm_s"] is None  # the robot's
     assert fast.strategy.params["pitch_mm"] == low.strategy.params["pitch_mm"]  # merged, not replaced
     assert wide.initial_error.position.radius_mm == 0.5 and low.initial_error.position.radius_mm == 0.3
 

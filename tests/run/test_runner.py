@@ -106,6 +106,7 @@ def test_resume_drops_a_cut_short_line_and_says_which_trial(serial_rows, write_c
     assert comparable(run.read_rows()[0]) == serial_rows
 
 
+@pytest.mark.slow  # a real subprocess, killed or interrupted: ~6 s each
 def test_killed_subprocess_run_resumes_to_the_same_rows(serial_rows, write_campaign, tmp_path: Path) -> None:
     """A real `pih` process, SIGKILLed after its first row, then resumed: rows as a serial run."""
     campaign = write_campaign(small_campaign())
@@ -143,6 +144,7 @@ def test_row_comparison_ignores_wall_time_only() -> None:
     assert differing_fields({"a": 1.0}, {"a": 1.0000001}) == ["a"]
 
 
+@pytest.mark.slow  # a real subprocess, killed or interrupted: ~6 s each
 def test_ctrl_c_on_a_parallel_run_says_how_to_resume(serial_rows, write_campaign, tmp_path: Path) -> None:
     """SIGINT to a real `pih --jobs 2` process: exit 130, the resume command, and a run that resumes."""
     campaign = write_campaign(small_campaign())

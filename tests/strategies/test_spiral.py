@@ -41,7 +41,8 @@ def test_time_to_find_the_hole_matches_pi_d2_over_pv(distance_mm: float, azimuth
     carriage.start(x_m=distance_mm * MM * math.cos(a), y_m=distance_mm * MM * math.sin(a))
     outcome = strategy.run(carriage, np.random.default_rng(2))
     assert outcome.finished and rig.is_inserted()
-    pitch, speed = params["pitch_mm"], params["speed_mm_s"]
+    pitch, speed = params["pitch_mm"], carriage.params.move_speed_mm_s  # the spiral moves at its robot's speed
+    assert params["speed_mm_s"] is None and speed == 2.0
     expected = math.pi * distance_mm**2 / (pitch * speed)
     one_turn = 2 * math.pi * distance_mm / speed  # the path passes the hole's azimuth once per turn
     touch = 0.5 / 2.0 + 0.1  # approach gap at touch speed, then the press ramp

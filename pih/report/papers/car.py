@@ -1,4 +1,5 @@
-"""Paper 001's report sections: Table II and figures 14, 15, 9 for CaR arms; Table I for contact estimates."""
+"""Paper 001's report sections: Table II, the per-attempt diagnosis and figures 14, 15, 9 and the contact moves
+for CaR arms; Table I for contact estimates."""
 
 from __future__ import annotations
 
@@ -7,7 +8,13 @@ from pathlib import Path
 import pandas as pd
 
 from pih.report.figures import trace_subject
-from pih.report.papers.car_figures import start_positions_figure, success_distribution_figure, turning_path_figure
+from pih.report.papers.car_diagnosis import diagnosis_markdown
+from pih.report.papers.car_figures import (
+    contact_moves_figure,
+    start_positions_figure,
+    success_distribution_figure,
+    turning_path_figure,
+)
 from pih.report.papers.car_tables import table_i_markdown, table_ii_markdown, with_top_distance
 from pih.report.sections import PaperSection
 from pih.report.view import RunView
@@ -22,15 +29,33 @@ def _arm_frame(view: RunView, label: str) -> pd.DataFrame:
     return with_top_distance(group, view.arm(label).fact_mm("peg_length") or 0.0)
 
 
+def _table_reference(view: RunView, label: str) -> dict[str, dict[str, float]]:
+    """Table II's paper figures: the campaign's `reference.table`, and the arm's own reported rate on the "all" row
+    where the table has none (a sweep's arms, the horizontal set-up): the paper's rates are by its criterion."""
+    table = dict(view.reference.get("table", {}))
+    arm = view.reference.get("strategies", {}).get(label, {})
+    if "all" not in table and "success_rate" in arm:
+        table["all"] = {"success_rate": arm["success_rate"]}
+    return table
+
+
 class CaRSection(PaperSection):
-    """Table II (within 2 mm, 4 mm, all; success after each correction; time by attempt) and figures 14, 15, 9."""
+    """Table II (within 2 mm, 4 mm, all; success after each correction; time by attempt), the per-attempt
+    diagnosis, figures 14, 15, 9 and each traced trial's contact moves."""
 
     name = "car"
 
     def markdown(self, view: RunView, labels: list[str]) -> list[str]:
         lines: list[str] = []
         for label in labels:
-            lines += ["", *table_ii_markdown(label, _arm_frame(view, label), view.reference.get("table", {}))]
+            group = _arm_frame(view, label)
+            lines += ["", *table_ii_markdown(label, group, _table_reference(view, label))]
+            hole = view.arm(label).fact_mm("hole_radius")
+            clearance = view.arm(label).fact_mm("radial_clearance")
+            diameters = {} if hole is None or clearance is None else {
+                "hole_diameter_mm": 2 * hole, "peg_diameter_mm": 2 * (hole - clearance)}  # fmt: skip
+            diagnosis = diagnosis_markdown(label, group, **diameters)
+            lines += ["", *diagnosis] if diagnosis else []
         return lines
 
     def figures(self, view: RunView, labels: list[str], folder: Path) -> list[Path]:
@@ -43,14 +68,25 @@ class CaRSection(PaperSection):
             figures.append(start_positions_figure(label, group, folder / f"fig14-start-{slug}.png"))
             figures.append(success_distribution_figure(label, group, folder / f"fig15-outcome-{slug}.png"))
         for label in labels:
-            hole = view.arm(label).fact_mm("hole_radius")
-            for trial in sorted(view.group(label)["trial"]):
+            arm = view.arm(label)
+            hole = arm.fact_mm("hole_radius")
+            group = view.group(label)
+            for trial in sorted(group["trial"]):
                 trace_csv = folder / "traces" / trace_name(int(trial), label)
                 if not trace_csv.is_file():
                     continue
                 _, _, outcome = trace_subject(view, trace_csv)
                 title = f"{label}, trial {int(trial)} ({outcome}): peg-centre path while turning"
                 figure = turning_path_figure(trace_csv, hole, title, folder / f"fig9-path-{trace_csv.stem}.png")
+                if figure is not None:
+                    figures.append(figure)
+                attempts = group.loc[group["trial"] == trial, "attempts"].iloc[0] if "attempts" in group else None
+                if hole is None or not isinstance(attempts, list):
+                    continue
+                peg = hole - (arm.fact_mm("radial_clearance") or 0.0)
+                title = f"{label}, trial {int(trial)}: the contact at the start of each attempt\n({outcome})"
+                target = folder / f"contacts-{trace_csv.stem}.png"
+                figure = contact_moves_figure(title, attempts, trace_csv, hole, peg, target)
                 if figure is not None:
                     figures.append(figure)
         return figures

@@ -19,7 +19,13 @@ from pih.sim.sensors import Sensor
 
 
 class RobotParams(Strict):
-    """Base of every robot kind's parameters."""
+    """Base of every robot kind's parameters.
+
+    `test_time_keys`: keys a model trained on the robot's scenario may be tested under other values of, because
+    the training never exercised them (see `pih.sim.conditions`); every other key must match the training's.
+    """
+
+    test_time_keys: ClassVar[frozenset[str]] = frozenset()
 
 
 class Robot(ABC):

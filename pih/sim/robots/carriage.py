@@ -16,11 +16,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import Any, ClassVar
 
 import mujoco
 import numpy as np
 from pydantic import PositiveFloat
 
+from pih.config.base import added_key
+from pih.sim.contact_state import peg_contact_state
 from pih.sim.rig import Rig
 from pih.sim.robots import Robot, RobotParams
 from pih.sim.sensors import Sensor
@@ -57,8 +60,18 @@ _TAUGHT_TOLERANCE_M = 1e-6  # the start puts the hanging peg's tip this close to
 _MAX_SETTLE_PERIODS = 20
 
 
+MOVE_SPEED_MM_S = 2.0
+SETTLE_S = 0.1
+MEASURE_WINDOW_S = 0.05
+
+
 class CarriageParams(RobotParams):
-    """The robot holding the peg: a stiff in-plane position servo and an axial force (admittance) axis."""
+    """The robot holding the peg: a stiff in-plane position servo and an axial force (admittance) axis.
+
+    Its motion is one robot's for every strategy on it: `move_speed_mm_s` for moves in the plane, and the
+    settle-and-measure dwell (`settle_s`, then a `measure_window_s` mean) wherever a strategy stops to read the
+    wrist (`settle_and_measure`).
+    """
 
     servo_stiffness_n_per_m: PositiveFloat = 1.0e5
     servo_damping_ratio: PositiveFloat = 1.0
@@ -68,6 +81,13 @@ class CarriageParams(RobotParams):
     press_ramp_s: PositiveFloat = 0.1
     spin_ramp_s: PositiveFloat = 0.2
     wrench_sensor: str = "wrist"
+    move_speed_mm_s: PositiveFloat = added_key(MOVE_SPEED_MM_S)
+    settle_s: PositiveFloat = added_key(SETTLE_S)
+    measure_window_s: PositiveFloat = added_key(MEASURE_WINDOW_S)
+
+    # Keys a model trained on this robot's scenario may be tested under other values of (`pih.sim.conditions`):
+    # no training sample moves in the plane (each presses at one offset), so the move speed is the test's alone.
+    test_time_keys: ClassVar[frozenset[str]] = frozenset({"move_speed_mm_s"})
 
 
 # --------------------------------------------------------------------------- building the model
@@ -157,12 +177,13 @@ def _uncompensated_weight_z(model: mujoco.MjModel) -> float:
 class Carriage(Robot):
     """The planar carriage's primitives, each advancing simulated time through the rig.
 
-    Core: `touch_down`, `ramp_press`, `press`, `measure`, `follow`, `move_to`, `comply`, `insert`, `retract`,
-    `hold_height`, `press_force`, `wrench`, `contact_point`, `commanded_xy`, `tip_z`, `axial_travel`, `time`,
-    `dt`, `facts`, `notes`. Feature `tilt` (a tilting wrist): `tilt_to`, `commanded_tilt`. Feature `spin` (a
-    rotating palm): `spin`. Feature `turn` (a sixth joint): `turn_angle`, `commanded_turn`, `turn_to`.
-    Feature `cameras` (camera sensors on the scene): `capture`. A strategy declares the features it uses
-    (`Strategy.needs`).
+    Core: `touch_down`, `ramp_press`, `press`, `measure`, `settle_and_measure`, `follow`, `move_to`, `comply`,
+    `insert`, `retract`, `hold_height`, `press_force`, `wrench`, `contact_point`, `commanded_xy`, `tip_z`,
+    `mount_height`, `axial_travel`, `time`, `dt`, `facts`, `notes`; ground truth, for records only:
+    `true_offset`, `true_contact_state`. Feature `tilt` (a tilting wrist): `tilt_to`,
+    `commanded_tilt`. Feature `spin` (a rotating palm): `spin`. Feature `turn` (a sixth joint): `turn_angle`,
+    `commanded_turn`, `turn_to`. Feature `cameras` (camera sensors on the scene): `capture`. A strategy declares
+    the features it uses (`Strategy.needs`).
     """
 
     name = "carriage"
@@ -290,6 +311,16 @@ class Carriage(Robot):
         estimate (as the position vector's true domain), never to steer by."""
         return self.rig.true_offset()
 
+    def true_contact_state(self) -> dict[str, Any]:
+        """Ground truth: where the peg's lowest rim point is, the contact type and whether the pivot circle
+        passes within the clearance (sim.contact_state). For a strategy's records, never to steer by."""
+        return peg_contact_state(self.model, self.data, self.facts)
+
+    def mount_height(self) -> float:
+        """The carriage's height (m): the robot's own encoder, which it knows, unlike the tip's height behind a
+        flexible joint (paper 001, III-C: insertion "determined by the z-coordinate of the gripper")."""
+        return float(self.data.qpos[self._qz])
+
     # ------------------------------------------------------------------ primitives
 
     def touch_down(self, force_n: float) -> bool:
@@ -326,6 +357,15 @@ class Carriage(Robot):
             self._run(self.sensor.every)
             readings.append(self.sensor.reading)
         return np.mean(readings, axis=0)
+
+    def settle_and_measure(self, force_n: float, until: Callable[[], bool] | None = None) -> np.ndarray | None:
+        """The robot's dwell to read the wrist: press with `force_n` for `settle_s` holding the plane position,
+        then the mean reading over `measure_window_s`; None if `until` fired (checked every step of the settle
+        and once after the window)."""
+        if self.press(force_n, self.params.settle_s, until=until):
+            return None
+        wrench = self.measure(self.params.measure_window_s)
+        return None if until is not None and until() else wrench
 
     def follow(self, path_m: np.ndarray, velocity_m_s: np.ndarray, until: Callable[[], bool] | None = None) -> bool:
         """Servo the tip along `path_m` (N, 2), one point per physics step, with velocity feed-forward.

@@ -19,7 +19,13 @@ from pih.sim.lighting import LightCondition
 
 
 class SensorParams(Strict):
-    """Base of every sensor kind's parameters: where the scene mounts it."""
+    """Base of every sensor kind's parameters: where the scene mounts it.
+
+    `test_time_keys`: keys that describe the sensor's condition on the day of a test (its drift since a model was
+    trained), which a trained model may be tested under other values of (see `pih.sim.conditions`).
+    """
+
+    test_time_keys: ClassVar[frozenset[str]] = frozenset()
 
     mount: str = "wrist"
 

@@ -1,28 +1,33 @@
 """The wrist force/torque sensor as a robot controller sees it.
 
 MuJoCo's sensor `noise` attribute does nothing, so sampling period, bias, white noise and a first-order
-low-pass filter are applied here, drawing noise from the sensor's own seeded stream. Convention: the reading
-is the load the world puts on the tool, in the sensor frame (the tool's: aligned with the world while the peg is
-upright and its sixth joint, if any, at zero), moments about the sensor origin; pressing the peg down on the
-plate reads as positive F_z after taring.
+low-pass filter are applied here, drawing noise from the sensor's own seeded stream. Besides the white noise, each
+tare may leave a systematic error: the zero it takes is off by an offset drawn uniformly within ± the
+`tare_bias_*` half-widths per axis, from a stream spawned off the sensor's own (so its noise is the same with or
+without it), held until the next tare. Convention: the reading is the load the world puts on the tool, in the
+sensor frame (the tool's: aligned with the world while the peg is upright and its sixth joint, if any, at zero),
+moments about the sensor origin; pressing the peg down on the plate reads as positive F_z after taring.
 """
 
 from __future__ import annotations
 
 import math
+from typing import ClassVar
 
 import mujoco
 import numpy as np
 from pydantic import NonNegativeFloat, PositiveFloat
 
 from pih.config import Vector3
+from pih.config.base import added_key
 from pih.sim.sensors import Sensor, SensorParams
 
 _BLOCK = 1024
 
 
 class WrenchParams(SensorParams):
-    """Sampling, seeded white noise (1 sigma), constant bias, low-pass, and the tare at the start."""
+    """Sampling, seeded white noise (1 sigma), constant bias (which a tare removes), low-pass, the tare at the
+    start, and the zero error each tare leaves (`tare_bias_*`: half-widths of a uniform draw per axis)."""
 
     sample_period_s: PositiveFloat = 0.001
     noise_force_n: NonNegativeFloat = 0.0
@@ -31,6 +36,12 @@ class WrenchParams(SensorParams):
     bias_moment_nm: Vector3 = (0.0, 0.0, 0.0)
     lowpass_hz: PositiveFloat | None = None
     tare_s: NonNegativeFloat = 0.05
+    tare_bias_force_n: NonNegativeFloat = added_key(0.0)
+    tare_bias_moment_nm: NonNegativeFloat = added_key(0.0)
+
+    # The zero error is the sensor's condition on the day (its drift since the lab last trained on it): a model
+    # trained at one size may be tested at another (`pih.sim.conditions`); the card records the size it saw.
+    test_time_keys: ClassVar[frozenset[str]] = frozenset({"tare_bias_force_n", "tare_bias_moment_nm"})
 
 
 def site_name(sensor: str) -> str:
@@ -70,6 +81,9 @@ class WrenchSensor(Sensor):
         )
         self.sigma = np.array([params.noise_force_n] * 3 + [params.noise_moment_nm] * 3)
         self.bias = np.array([*params.bias_force_n, *params.bias_moment_nm])
+        self.tare_bias_width = np.array([params.tare_bias_force_n] * 3 + [params.tare_bias_moment_nm] * 3)
+        self._tare_bias_rng = rng.spawn(1)[0] if self.tare_bias_width.any() else None
+        self.tare_bias = np.zeros(6)  # the zero error the latest tare left (drawn in `tare`)
         self.tare_samples = max(1, round(params.tare_s / self.period_s))
         self.tare_steps = self.tare_samples * self.every
         force_adr, torque_adr = model.sensor(f"{name}_force").adr[0], model.sensor(f"{name}_torque").adr[0]
@@ -110,8 +124,12 @@ class WrenchSensor(Sensor):
         self._window = []
 
     def tare(self) -> None:
-        """Zero the reading at the mean filtered reading of the window, as done with the tool hanging free."""
+        """Zero the reading at the mean filtered reading of the window, as done with the tool hanging free; the
+        zero is then off by this tare's own draw of the zero error (none when its half-widths are zero)."""
         self.offset = np.mean(self._window, axis=0).copy() if self._window else self.filtered.copy()
+        if self._tare_bias_rng is not None:
+            self.tare_bias = self._tare_bias_rng.uniform(-1.0, 1.0, 6) * self.tare_bias_width
+            self.offset -= self.tare_bias
         self._window = None
         self.reading = self.filtered - self.offset
 

@@ -1,0 +1,35 @@
+# What paper 000 leaves open about its spiral (IV-A, Table 2): it gives neither pitch nor speed, and its 228.1 s
+# mean from starts within 0.6 mm implies p·v = π·(0.6²/2)/228.1 ≈ 0.0025 mm²/s, where pih's reasoned spiral has
+# 0.08 mm × 2 mm/s = 0.16 mm²/s. This sweep slows the robot (one robot for both strategies: the spiral and the
+# GA-SVM position vector move at its speed) from pih's 2 mm/s down to where p·v reaches the paper's implied value,
+# pitch fixed at 0.08 mm (the capture width 2c bounds it); the default stays as reasoned.
+# First: pih train configs/training/huang_circular.yaml   (the classifier is tested at every speed: training
+# never moves the peg in the plane, so the speed is no part of the hash it was trained on)
+name: huang_spiral_speed
+description: >
+  Archimedes spiral (pitch 0.08 mm) and the GA-SVM position vector on the 60 mm keyed peg, from the same 30
+  starts within 0.6 mm, with the robot's move speed 2, 0.5, 0.125 and 0.03125 mm/s: spiral p·v 0.16, 0.04, 0.01
+  and 0.0025 mm²/s, the last the value the paper's 228.1 s implies.
+seed: 20240602                   # huang_circular's: the same 30 starts as Table 2
+trials: 30                       # paper 000, IV-A: 30 sets of experiments
+scenario: keyed_60mm
+initial_error:
+  position: {kind: uniform_disc, radius_mm: 0.6}
+limits:
+  time_budget_s: 600.0           # the slowest spiral passes a 0.6 mm start after π·0.6²/0.0025 = 452 s, plus the
+                                 # touch-down and the insertion; the position vector needs far less at any speed
+  max_force_n: 50.0              # paper 000, IV
+  max_moment_nm: 5.0             # paper 000, IV
+strategies:
+  - spiral_60mm
+  - pv_ga_svm
+variants:                        # ×1/4 in speed each: p·v 0.16/4^k, k = 0..3 (the last 0.0025 mm²/s)
+  - {name: 2 mm/s}               # the scenario as it is: pih's reasoned speed
+  - {name: 0.5 mm/s, scenario: {robot: {move_speed_mm_s: 0.5}}}
+  - {name: 0.125 mm/s, scenario: {robot: {move_speed_mm_s: 0.125}}}
+  - {name: 0.03125 mm/s, scenario: {robot: {move_speed_mm_s: 0.03125}}}
+reference:
+  source: "Huang et al., IEEE Access (paper 000), Table 2 (its speed is not stated: printed beside every arm)"
+  strategies:
+    Archimedes spiral: {success_rate: 1.0, mean_time_s: 228.1, note: "Table 2: 'Yes'"}
+    Position vector (GA-SVM): {accuracy: 0.9000, success_rate: 1.0, mean_time_s: 5.4, note: "Table 2: 'Yes'"}

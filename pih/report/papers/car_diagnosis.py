@@ -1,0 +1,131 @@
+"""Why CaR attempts fail: each attempt's ground-truth contact state at the start of its turn against its outcome.
+
+Paper 001 has no such table. Each attempt of a CaR row records where the peg's lowest rim point was (over the
+hole, so the rim meets the hole's edge, or over the plate), the contact type of Fig. 2, and whether the circle
+the peg's axis sweeps while pivoting about the contact passes within the clearance of the hole axis
+(sim.contact_state); this module counts releases (the paper's success) and insertions (ground truth) by them,
+and how a correction moved the rim (Fig. 2 (c): from the plate onto the hole's edge, as the paper intends).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from pih.report.cells import num, pct
+from pih.report.frames import column, ok_rows
+
+GROUPINGS = (  # attempt column, its title in the table
+    ("rim_landed", "lowest rim point over the"),
+    ("contact_type", "contact"),
+    ("pivot_within_clearance", "pivot circle within the clearance"),
+)
+
+
+def attempts_frame(group: pd.DataFrame) -> pd.DataFrame:
+    """One row per CaR attempt of the status-ok rows that pressed and turned (not a peg that fell straight in):
+    trial, attempt, the contact state, `released` (the axial reading came back within the band of f_free),
+    `confirmed` (the gripper's height confirmed it: the paper's success), `inserted` (that success was inserted
+    to depth, ground truth) and `previous_rim` (the rim before the correction that led to this attempt)."""
+    records: list[dict[str, Any]] = []
+    for _, row in ok_rows(group).iterrows():
+        attempts = row.get("attempts")
+        if not isinstance(attempts, list):
+            continue
+        previous = None
+        for attempt in attempts:
+            if attempt.get("direct"):
+                previous = None
+                continue
+            confirmed = bool(attempt.get("confirmed"))
+            records.append({
+                "trial": row["trial"], "attempt": attempt["attempt"], "rim_landed": attempt.get("rim_landed"),
+                "contact_type": attempt.get("contact_type"),
+                "pivot_within_clearance": attempt.get("pivot_within_clearance"),
+                "released": attempt.get("released") is not None, "confirmed": confirmed,
+                "inserted": confirmed and bool(row["success"]), "previous_rim": previous,
+            })  # fmt: skip
+            previous = attempt.get("rim_landed")
+    columns = ["trial", "attempt", "rim_landed", "contact_type", "pivot_within_clearance", "released", "confirmed",
+               "inserted", "previous_rim"]  # fmt: skip
+    return pd.DataFrame(records, columns=columns)
+
+
+def _counts(frame: pd.DataFrame) -> str:
+    """Attempts | released | confirmed | inserted | inserted share, as table cells."""
+    n, inserted = len(frame), int(frame["inserted"].sum())
+    return (f"{n} | {int(frame['released'].sum())} | {int(frame['confirmed'].sum())} | {inserted} | "
+            f"{pct(inserted / n if n else None)}")  # fmt: skip
+
+
+def wedge_depth_mm(tilt_deg: float, hole_diameter_mm: float, peg_diameter_mm: float) -> float:
+    """How deep a peg tilted `tilt_deg` fits before its low rim and its side touch opposite walls of the hole:
+    D = d·cos θ + l·sin θ, so l = (D − d·cos θ) / sin θ (infinite for an upright peg)."""
+    theta = math.radians(tilt_deg)
+    return math.inf if theta <= 0 else (hole_diameter_mm - peg_diameter_mm * math.cos(theta)) / math.sin(theta)
+
+
+def false_release_lines(group: pd.DataFrame, hole_diameter_mm: float, peg_diameter_mm: float) -> list[str]:
+    """The trials the paper's criterion calls a success and the ground truth does not: where each peg stopped
+    against where a peg held at the wrist's tilt wedges (`wedge_depth_mm`)."""
+    ok = ok_rows(group)
+    released = column(ok, "released_attempt")
+    false = ok[released.notna() & ~ok["success"].astype(bool)]
+    if false.empty:
+        return []
+    depths, wedges = [], []
+    for _, row in false.iterrows():
+        attempt = next(a for a in row["attempts"] if a["attempt"] == int(row["released_attempt"]))
+        depths.append(float(row["final_depth_mm"]))
+        wedges.append(wedge_depth_mm(float(attempt.get("wrist_tilt_deg", 0.0)), hole_diameter_mm, peg_diameter_mm))
+    depth, wedge = np.array(depths), np.array(wedges)
+    spread = f"range {num(float(depth.min()))} to {num(float(depth.max()))}"
+    lines = ["", f"Released, not inserted: {len(false)} trial(s), stopped at a median depth of "
+             f"{num(float(np.median(depth)))} mm ({spread})."]  # fmt: skip
+    tilted = np.isfinite(wedge)
+    if tilted.any():
+        lines += [f"A peg held at the wrist's tilt wedges in this hole at D = d·cos θ + l·sin θ: median "
+                  f"{num(float(np.median(wedge[tilted])))} mm; stopped / wedge depth median "
+                  f"{num(float(np.median(depth[tilted] / wedge[tilted])))}."]  # fmt: skip
+    return lines
+
+
+def diagnosis_markdown(
+    label: str, group: pd.DataFrame, *, hole_diameter_mm: float | None = None, peg_diameter_mm: float | None = None
+) -> list[str]:
+    """The per-attempt diagnosis of one CaR arm: outcome by contact state, where corrections moved the rim and,
+    given the diameters, where the pegs the paper's criterion passes but the ground truth does not stopped."""
+    attempts = attempts_frame(group)
+    if attempts.empty:
+        return []
+    lines = [
+        f"### Why attempts fail: {label}",
+        "",
+        "Each attempt that pressed and turned, by its ground-truth contact state at the start of the turn",
+        "(not in the paper). *Released*: the axial reading came back within 1 N of f_free; *confirmed*: the gripper's",
+        "height confirmed the drop (the paper's success); *inserted*: at depth within the clearance (ground truth).",
+        "",
+        "| state | attempts | released | confirmed | inserted | inserted share |",
+        "|---|---|---|---|---|---|",
+    ]
+    for name, title in GROUPINGS:
+        for value, part in attempts.groupby(attempts[name].astype(str), sort=True):
+            lines.append(f"| {title}: {value} | {_counts(part)} |")
+    corrected = attempts[attempts["previous_rim"].notna()]
+    if len(corrected):
+        lines += [
+            "",
+            "After a correction (the attempt before it pressed and turned): where the lowest rim point moved.",
+            "",
+            "| before → after | attempts | released | confirmed | inserted | inserted share |",
+            "|---|---|---|---|---|---|",
+        ]
+        moves = corrected["previous_rim"].astype(str) + " → " + corrected["rim_landed"].astype(str)
+        for move, part in corrected.groupby(moves, sort=True):
+            lines.append(f"| {move} | {_counts(part)} |")
+    if hole_diameter_mm is not None and peg_diameter_mm is not None:
+        lines += false_release_lines(group, hole_diameter_mm, peg_diameter_mm)
+    return lines
