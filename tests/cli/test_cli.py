@@ -158,6 +158,7 @@ def test_variant_run_replays_by_label_and_refuses_an_ambiguous_name(write_campai
     assert ambiguous.exit_code == 2 and "give one label" in ambiguous.output
 
 
+@pytest.mark.slow  # runs the whole quickstart campaign, then replays: ~4 s
 def test_the_run_trial_help_example_works_on_the_quickstart_run(tmp_path: Path) -> None:
     out = tmp_path / "run"
     assert runner.invoke(app, ["run", "campaign", "quickstart", "--trials", "4", "--out", str(out)]).exit_code == 0
@@ -169,6 +170,7 @@ def test_the_run_trial_help_example_works_on_the_quickstart_run(tmp_path: Path) 
     assert "replay identical" in result.stderr and (out / "traces" / "trial-3-Archimedes_spiral.csv").is_file()
 
 
+@pytest.mark.slow  # a real subprocess after a campaign: ~3 s
 def test_pih_report_loads_no_mujoco_and_no_scikit_learn(write_campaign, tmp_path: Path) -> None:
     out = tmp_path / "run"
     runner.invoke(app, ["run", "campaign", str(write_campaign(small_campaign(trials=1))), "--out", str(out)])

@@ -96,6 +96,7 @@ def test_training_reports_its_progress(tiny_models) -> None:
     assert ga == sorted(ga) and 1 <= ga[-1] <= spec.searches.ga.generations
 
 
+@pytest.mark.slow  # a whole (tiny) training through the CLI: ~3.5 s
 def test_pih_train_through_the_cli(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """The command end to end on a minute training set: models in the models folder, progress on stderr."""
     import yaml
