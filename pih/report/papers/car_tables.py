@@ -92,6 +92,9 @@ def _rate_cell(rate: float, low: float, high: float) -> str:
 
 def table_ii_markdown(label: str, group: pd.DataFrame, reference: dict[str, Any]) -> list[str]:
     """Markdown of Table II for one arm, each row beside the paper's figure where the paper gives one."""
+    if len(group) and "released_attempt" not in group:
+        return [f"### Table II: {label}", "", "These rows predate the release record (`released_attempt`) that the "
+                "paper's criterion needs: run the campaign again to rebuild the table."]  # fmt: skip
     ok = ok_rows(group)
     left_out = len(group) - len(ok)
     lines = [

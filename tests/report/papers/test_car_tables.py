@@ -100,3 +100,9 @@ def test_an_arms_own_reported_rate_goes_on_the_all_row_when_the_table_has_none()
                 "arms": MANIFEST["arms"]}  # fmt: skip
     text = "\n".join(CaRSection().markdown(RunView(manifest, ROWS), ["CaR"]))
     assert "| all | 5 | 60.0 % [" in text and "| 82.0 % |" in text
+
+
+def test_rows_without_a_release_record_ask_for_a_rerun_instead_of_a_table_of_zeros() -> None:
+    old = [{k: v for k, v in r.items() if k != "released_attempt"} for r in ROWS]
+    text = "\n".join(CaRSection().markdown(RunView(MANIFEST, old), ["CaR"]))
+    assert "run the campaign again" in text and "| within 2 mm |" not in text
