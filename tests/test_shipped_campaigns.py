@@ -21,9 +21,10 @@ from pih.rows import differing_fields, row_key
 from tests.conftest import REPO
 
 GOLDEN = json.loads((REPO / "tests" / "data" / "golden_rows.json").read_text())
-# the four slowest (CaR's 0.1 ms steps, times 2-5 arms) rerun their first 2 golden trials, the rest all 4:
+# the four slowest (CaR's 0.1 ms steps, times 2-5 arms) rerun their first 2 golden trials (the spiral on CaR's
+# scene, which spends its 60 s budget, its first one), the rest all 4:
 # the suite stays under 5 minutes on 2 cores
-TRIALS = {"car_spiral_baseline": 2, "car_friction": 2, "car_correction_angle": 2, "car_vertical": 2}
+TRIALS = {"car_spiral_baseline": 1, "car_friction": 2, "car_correction_angle": 2, "car_vertical": 2}
 pytestmark = pytest.mark.slow
 
 
