@@ -14,6 +14,11 @@ def pct(value: float | None) -> str:
     return "–" if _missing(value) else f"{100 * value:.1f} %"
 
 
+def rate_cell(rate: float | None, low: float | None, high: float | None) -> str:
+    """A rate with its interval: "80.5 % [73.1 %, 86.3 %]"; a missing rate → "–"."""
+    return "–" if _missing(rate) else f"{pct(rate)} [{pct(low)}, {pct(high)}]"
+
+
 def num(value: float | None) -> str:
     """Two decimals; missing (None or NaN) → "–"."""
     return "–" if _missing(value) else f"{value:.2f}"

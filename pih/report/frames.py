@@ -21,8 +21,12 @@ def ok_rows(group: pd.DataFrame) -> pd.DataFrame:
     return group[group["status"] == "ok"] if "status" in group else group.iloc[0:0]
 
 
+def success_times(group: pd.DataFrame) -> pd.Series:
+    """Simulated times of the frame's successful rows (filter it with `ok_rows` first where that matters)."""
+    return column(group, "time_s")[group["success"].astype(bool)].dropna() if len(group) else pd.Series(dtype=float)
+
+
 def mean_success_time_s(group: pd.DataFrame) -> float:
     """Mean simulated time of the successful status-ok trials (NaN when none)."""
-    ok = ok_rows(group)
-    times = column(ok, "time_s")[ok["success"].astype(bool)].dropna() if len(ok) else pd.Series(dtype=float)
+    times = success_times(ok_rows(group))
     return float(times.mean()) if len(times) else math.nan

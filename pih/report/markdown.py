@@ -3,13 +3,12 @@ sections of its strategies, its figures, and what failed."""
 
 from __future__ import annotations
 
-import math
 from collections import Counter
 from pathlib import Path
 
 import pandas as pd
 
-from pih.report.cells import num, pct
+from pih.report.cells import num, pct, rate_cell
 from pih.report.view import RunView
 
 TIMES_NOTE = "times are simulated seconds of the successful trials"
@@ -30,7 +29,7 @@ def summary_table(summary: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
         cells = [r.strategy, str(r.trials)]
         cells += [pct(r.accuracy), pct(r.paper_accuracy)] if with_accuracy else []
         cells += [
-            "–" if math.isnan(r.success_rate) else f"{pct(r.success_rate)} [{pct(r.ci_low)}, {pct(r.ci_high)}]",
+            rate_cell(r.success_rate, r.ci_low, r.ci_high),
             pct(r.paper_success_rate),
             num(r.mean_time_s),
             num(r.median_time_s),

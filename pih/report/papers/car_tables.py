@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from pih.report.cells import num, pct
+from pih.report.cells import num, pct, rate_cell
 from pih.report.frames import column, ok_rows
 from pih.report.stats import mean_interval, wilson_interval
 
@@ -36,11 +36,6 @@ def released_attempt(group: pd.DataFrame) -> pd.Series:
     """The CaR attempt (1, 2, 3) that met the paper's success criterion (001, III-C: the axial reading back within
     1 N of f_free while turning, the gripper's height confirming the drop), NaN where none did."""
     return column(group, "released_attempt")
-
-
-def success_attempt(group: pd.DataFrame) -> pd.Series:
-    """The attempt that succeeded by the paper's criterion and was inserted to depth (ground truth); NaN else."""
-    return released_attempt(group).where(group["success"].astype(bool))
 
 
 def table_ii(group: pd.DataFrame) -> list[dict[str, Any]]:
@@ -86,10 +81,6 @@ def table_ii(group: pd.DataFrame) -> list[dict[str, Any]]:
     return rows
 
 
-def _rate_cell(rate: float, low: float, high: float) -> str:
-    return "–" if math.isnan(rate) else f"{pct(rate)} [{pct(low)}, {pct(high)}]"
-
-
 def table_ii_markdown(label: str, group: pd.DataFrame, reference: dict[str, Any]) -> list[str]:
     """Markdown of Table II for one arm, each row beside the paper's figure where the paper gives one."""
     if len(group) and "released_attempt" not in group:
@@ -117,9 +108,9 @@ def table_ii_markdown(label: str, group: pd.DataFrame, reference: dict[str, Any]
         by_attempt = math.isnan(row["success_rate"])
         trials = f"{row['successes']} of {row['trials']}" if by_attempt else str(row["trials"])
         inserted = (f"{row['inserted']} of {row['successes']}" if by_attempt
-                    else _rate_cell(row["inserted_rate"], row["inserted_ci_low"], row["inserted_ci_high"]))  # fmt: skip
+                    else rate_cell(row["inserted_rate"], row["inserted_ci_low"], row["inserted_ci_high"]))  # fmt: skip
         lines.append(
-            f"| {row['row']} | {trials} | {_rate_cell(row['success_rate'], row['ci_low'], row['ci_high'])} | "
+            f"| {row['row']} | {trials} | {rate_cell(row['success_rate'], row['ci_low'], row['ci_high'])} | "
             f"{pct(paper.get('success_rate'))} | {inserted} | {row['false_releases']} | "
             f"{num(row['mean_time_s'])} | {num(paper.get('mean_time_s'))} |"
         )

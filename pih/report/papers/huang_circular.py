@@ -18,7 +18,7 @@ import pandas as pd
 from scipy import stats
 
 from pih.report.cells import num, pct
-from pih.report.frames import column, ok_rows
+from pih.report.frames import column, ok_rows, success_times
 from pih.report.papers.huang_circular_figures import bias_sweep_figure, spiral_time_figure
 from pih.report.sections import PaperSection
 from pih.report.stats import mean_interval, wilson_interval
@@ -60,10 +60,6 @@ def paper_row(view: RunView, arm: ArmInfo) -> dict[str, Any]:
     return reference.get(arm.label) or reference.get(arm.base_label) or {}
 
 
-def _times(group: pd.DataFrame) -> pd.Series:
-    return column(group, "time_s")[group["success"].astype(bool)].dropna() if len(group) else pd.Series(dtype=float)
-
-
 def _time_cell(times: pd.Series) -> str:
     low, high = mean_interval(times.to_numpy())
     return f"{num(times.mean() if len(times) else None)} [{num(low)}, {num(high)}]"
@@ -88,7 +84,7 @@ class SpiralSection(PaperSection):
             if pitch is None or speed is None:
                 continue
             group = ok_rows(view.group(label))
-            times = _times(group)
+            times = success_times(group)
             low, high = mean_interval(times.to_numpy())
             d2 = column(group, "initial_error.distance_mm") ** 2
             rows.append({
@@ -204,10 +200,11 @@ class PositionVectorSection(PaperSection):
             arm = view.arm(label)
             group = ok_rows(view.group(label))
             everything = view.group(label)
-            total, correct, radial, angular_n, angular = classification_parts(everything)
-            per_trial = [classification_parts(everything.iloc[[i]])[:2] for i in range(len(everything))]
-            acc_low, acc_high = clustered_interval([k for _, k in per_trial], [n for n, _ in per_trial])
-            times = _times(group)
+            per_trial = np.array([classification_parts(everything.iloc[[i]]) for i in range(len(everything))])
+            per_trial = per_trial.reshape(-1, 5)  # one row per trial: total, correct, radial, angular_n, angular
+            total, correct, radial, angular_n, angular = (int(v) for v in per_trial.sum(axis=0))
+            acc_low, acc_high = clustered_interval(per_trial[:, 1].tolist(), per_trial[:, 0].tolist())
+            times = success_times(group)
             low, high = mean_interval(times.to_numpy())
             force, moment = zero_error(arm)
             rows.append({
