@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # The contact-direction experiment of the CaR paper (paper 001, III-B, Fig. 11, Table I): a peg tilted toward
 # 0°, 10°, ..., 350°, pressed on a flat floor, turned counterclockwise for 0.1 s and then clockwise for 0.1 s; the
 # contact direction is estimated from the moments at the flexible joint by the II-C method (the two turns'

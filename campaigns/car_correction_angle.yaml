@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # The correction angle of CaR swept over 2°-5° (paper 001, III-C: its preliminary experiment).
 name: car_correction_angle
 description: >

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # How much CaR's outcome depends on what paper 001 does not state: the friction coefficient (and, as one more
 # unstated-in-effect quantity, the press force actually reached before turning).
 name: car_friction

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # CaR with orientation correction, horizontal: gravity across the insertion axis (paper 001, III-C, III-D, Fig. 16).
 name: car_horizontal
 description: >

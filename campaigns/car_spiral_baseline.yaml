@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # The Archimedes spiral on CaR's scene and starts: a baseline paper 001 did not run.
 name: car_spiral_baseline
 description: >

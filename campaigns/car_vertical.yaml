@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # Contact and Rotation with orientation correction, vertical (paper 001, III-C and III-D, Fig. 14, 15, Table II).
 name: car_vertical
 description: >

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # Circular hole finding of the keyed-peg paper (paper 000, IV-A, Table 2): position-vector trajectory with
 # three classifiers against the Archimedes spiral, all from the same 30 starts.
 # First: pih train configs/training/huang_circular.yaml   (writes models/huang_circular/)

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # What paper 000 leaves open about its sensor (III-A.1): ΔF = 0.0682 N and ΔM = 0.0076 N·m are an accuracy,
 # not only white noise. keyed_60mm models both: white noise of that size (1 sigma) and a zero error each tare
 # leaves, drawn uniformly within ±(ΔF, ΔM) per axis. This sweep sizes the zero error from none to twice the figure

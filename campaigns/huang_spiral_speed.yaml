@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # What paper 000 leaves open about its spiral (IV-A, Table 2): it gives neither pitch nor speed, and its 228.1 s
 # mean from starts within 0.6 mm implies p·v = π·(0.6²/2)/228.1 ≈ 0.0025 mm²/s, where pih's reasoned spiral has
 # 0.08 mm × 2 mm/s = 0.16 mm²/s. This sweep slows the robot (one robot for both strategies: the spiral and the

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # Square hole finding of the keyed-peg paper (paper 000, IV-B, Tables 1 and 3): dual monocular vision with the
 # learned segmentation and with morphology, against blind circumferential search, all from the same 30 starts.
 # First: pih train configs/training/huang_square.yaml   (writes models/huang_square/; needs the vision extra)

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # Layered peg-in-hole, D-phase (paper 002, V-D and Table II): sync against async, the P-phase taken as done.
 name: layered_d_phase
 description: >

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # Layered peg-in-hole end to end (paper 002, Algorithm 1, Fig. 7a): bi-spiral P-phase, then async D-phase.
 name: layered_full
 description: >

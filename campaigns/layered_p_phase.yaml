@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # Layered peg-in-hole, P-phase (paper 002, V-C and Table I, Fig. 6): uni-spiral against bi-spiral.
 name: layered_p_phase
 description: >

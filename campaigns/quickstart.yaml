@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # A first real campaign: 12 trials of two spiral pitches on the 60 mm fit. About 6 s on 2 cores.
 name: quickstart
 description: Archimedes spiral at two pitches, 60 mm peg in a 60.1 mm hole, 12 starts within 0.6 mm.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/campaign.schema.json
 # Archimedes spiral baseline on the keyed-peg paper's round geometry (paper 000, III-A.2 and Table 2).
 name: spiral_60mm
 description: >

@@ -1,22 +1,28 @@
-"""Speed measurements (never timed tests): real-time factor, overhead over raw stepping, parallel scaling."""
+"""Speed measurements (never timed tests): real-time factor, overhead over raw stepping, parallel scaling; and for
+`--executor dask` the executor's own costs (per-task overhead, scaling over workers, the scheduler's memory)."""
 
 from __future__ import annotations
 
+import json
+import subprocess
+import sys
 import tempfile
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 import mujoco
 import numpy as np
 
-from pih.config import CampaignSpec
+from pih.config import CampaignSpec, ScenarioSpec
+from pih.run.executors import Executor, ProcessPoolExecutor
 from pih.run.plan import plan
 from pih.run.runner import run_campaign
 from pih.sim.rig import Rig
 from pih.store import RunDirectory
-from pih.trial import TrialTask, open_rig, place, run_trial, scene_for
+from pih.trial import TrialResult, TrialTask, open_rig, place, run_trial, scene_for
 
 
 class RecordingRig(Rig):
@@ -180,3 +186,136 @@ def bench_campaign(spec: CampaignSpec, *, jobs: int) -> Iterator[str]:
     speedup = rates[jobs] / rates[1]
     yield f"trials/s: --jobs 1 {rates[1]:.2f}, --jobs {jobs} {rates[jobs]:.2f}: {speedup:.2f}x  (goal >= 1.7x)"
     yield f"per trial: {wall / len(tasks):.3f} wall s, {sim / len(tasks):.2f} simulated s"
+
+
+def echo_task(task: TrialTask) -> TrialResult:
+    """A trial that does nothing: what an executor costs per task (the task shipped, a small row back)."""
+    return TrialResult(row={"trial": task.trial, "strategy": task.strategy.label})
+
+
+def warm_worker(scenario: ScenarioSpec) -> None:
+    """Build the scene in this worker process, as its first trial would."""
+    scene_for(scenario)
+
+
+OVERHEAD_TASKS = 300  # no-op tasks timed per executor, after the first few (start-up, imports) are left out
+QUEUED = 10_000
+
+
+def _timed_map(executor: Executor, fn: Callable[[TrialTask], TrialResult], tasks: list[TrialTask]) -> float:
+    start = time.perf_counter()
+    for _ in executor.map_unordered(fn, tasks):
+        pass
+    return time.perf_counter() - start
+
+
+def _per_task_s(executor: Executor, tasks: list[TrialTask], *, count: int, warm: int) -> float:
+    """Seconds per no-op task through `executor` once it is warm, over `count` tasks: the time between the
+    `warm`-th result and the last, over the results in between (start-up and first imports fall before it)."""
+    batch = (tasks * (count // len(tasks) + 1))[:count]
+    times = []
+    try:
+        for _ in executor.map_unordered(echo_task, batch):
+            times.append(time.perf_counter())
+    finally:
+        executor.close()
+    return (times[-1] - times[warm]) / (len(times) - 1 - warm)
+
+
+def _best_rate(executor: Executor, tasks: list[TrialTask], passes: int = 2) -> float:
+    """Trials/s of the best of `passes` runs of every task (the least disturbed by the rest of the machine)."""
+    return max(len(tasks) / _timed_map(executor, run_trial, tasks) for _ in range(passes))
+
+
+def bench_dask(
+    spec: CampaignSpec, *, jobs: int, queued: int = QUEUED, overhead_tasks: int = OVERHEAD_TASKS, passes: int = 2
+) -> Iterator[str]:
+    """Lines of `pih bench --executor dask`: per-task overhead against the process pool, trials/s with 1 and `jobs`
+    LocalCluster workers (warm: each worker has built the scene, start-up reported apart; best of `passes`),
+    and the memory a scheduler process takes for `queued` queued trials (a test asks for fewer)."""
+    import psutil
+
+    from pih.run.dask_executor import WINDOW_PER_THREAD, DaskExecutor, run_task
+
+    tasks = [replace(task, trace=False) for task in plan(spec)]
+    yield f"campaign {spec.name}: {len(tasks)} trials; dask LocalCluster workers: one process, one thread each"
+    pool_s = _per_task_s(ProcessPoolExecutor(jobs), tasks, count=overhead_tasks, warm=4 * jobs)
+    dask_s = _per_task_s(DaskExecutor(jobs), tasks, count=overhead_tasks, warm=4 * jobs)
+    yield (f"per-task overhead ({jobs} workers, a no-op task): process pool {pool_s * 1e3:.2f} ms, dask "
+           f"{dask_s * 1e3:.2f} ms ({(dask_s - pool_s) * 1e3:+.2f} ms a trial)")  # fmt: skip
+    rates, startup = {}, {}
+    for n in (1, jobs):
+        start = time.perf_counter()
+        executor = DaskExecutor(n)
+        try:
+            executor.prepare(tasks)
+            startup[n] = time.perf_counter() - start
+            executor.client.run(warm_worker, spec.scenario)
+            rates[n] = _best_rate(executor, tasks, passes)
+        finally:
+            executor.close()
+    yield f"LocalCluster start-up (and the workers' checks): 1 worker {startup[1]:.1f} s, {jobs} {startup[jobs]:.1f} s"
+    yield (f"dask trials/s (warm workers): 1 worker {rates[1]:.2f}, {jobs} workers {rates[jobs]:.2f}: "
+           f"{rates[jobs] / rates[1]:.2f}x  (goal >= 1.8x)")  # fmt: skip
+    arms = max(1, len(tasks) // spec.trials)
+    waiting = plan(spec.model_copy(update={"trials": -(-queued // arms)}))[:queued]
+    growth, size = _queued_scheduler_memory(waiting, run_task, psutil)
+    yield (f"scheduler memory for {queued} queued trials: {growth / 1e6:.1f} MB ({growth / queued / 1e3:.1f} kB a "
+           f"trial, its task {size / 1e3:.1f} kB pickled); the executor keeps {WINDOW_PER_THREAD} per worker "
+           "thread in flight, never the whole campaign")  # fmt: skip
+
+
+def _queued_scheduler_memory(tasks: list[TrialTask], run_task: Callable, psutil: Any) -> tuple[float, int]:
+    """RSS growth of a `dask scheduler` process (no workers, so every task stays queued) for `tasks`, scaled from
+    all but the first (which makes the scheduler import what unpickling a trial task needs, once), and one task's
+    pickled size."""
+    import pickle
+
+    from distributed import Client
+
+    with tempfile.TemporaryDirectory() as tmp:
+        address_file = Path(tmp) / "scheduler.json"
+        command = [sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1", "--port", "0",
+                   "--no-dashboard", "--scheduler-file", str(address_file)]  # fmt: skip
+        scheduler = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            client = Client(scheduler_address(address_file), timeout=30, set_as_default=False)
+            try:
+                process = psutil.Process(scheduler.pid)
+                first = client.submit(run_task, run_trial, tasks[0], (), pure=False)  # the graph's imports, once
+                _wait_for_tasks(client, 1)
+                before = process.memory_info().rss
+                n = len(tasks) - 1
+                futures = client.map(run_task, [run_trial] * n, tasks[1:], [()] * n, pure=False)
+                _wait_for_tasks(client, n + 1)
+                growth = (process.memory_info().rss - before) * len(tasks) / max(1, n)
+                client.cancel([first, *futures])
+            finally:
+                client.close()
+        finally:
+            scheduler.kill()
+            scheduler.wait()
+    return growth, len(pickle.dumps((run_trial, tasks[0], ())))
+
+
+def scheduler_address(scheduler_file: Path, *, timeout_s: float = 60.0) -> str:
+    """The address a starting `dask scheduler --scheduler-file` writes, once the file is whole."""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        try:
+            return json.loads(scheduler_file.read_text())["address"]
+        except (OSError, ValueError, KeyError):
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"{scheduler_file}: no scheduler address after {timeout_s:g} s") from None
+            time.sleep(0.05)
+
+
+def _wait_for_tasks(client: Any, count: int) -> None:
+    """Until the scheduler holds `count` tasks, and a moment more for its memory to settle."""
+    while client.run_on_scheduler(_task_count) < count:
+        time.sleep(0.1)
+    time.sleep(0.5)
+
+
+def _task_count(dask_scheduler: Any) -> int:
+    return len(dask_scheduler.tasks)

@@ -23,3 +23,9 @@ class MissingModel(ModelFileError):
 
 class CheckFailed(Exception):
     """The work ran but a check did not pass: the CLI exits 1."""
+
+
+class ExecutorFailed(Exception):
+    """The machinery running the trials failed, not the input nor a check (a Dask scheduler that vanished, a trial
+    that kept killing its workers): the CLI prints the message and exits 1; the rows so far are on disk, the run
+    is marked interrupted, and `--resume` finishes it."""

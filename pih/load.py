@@ -18,6 +18,7 @@ from typing import Any, TypeVar
 import yaml
 from pydantic import BaseModel, ValidationError
 
+from pih.cards import file_hash
 from pih.config import CampaignSpec, InitialErrorSpec, ModelFile, RobotSpec, ScenarioSpec, SensorSpec, StrategySpec
 from pih.config.loading import document_from_dict, load_document, validate
 from pih.config.messages import describe_validation_error, key_path
@@ -139,7 +140,7 @@ class _Checker:
             return spec.model_copy(update={"scenario": scenario})
         self.initial_error(scenario, spec.initial_error, ("initial_error",))
         strategies = [self.strategy(s, ("strategies", i)) for i, s in enumerate(spec.strategies)]
-        model_files = set().union(*(_model_fields(STRATEGIES.get(s.name).Params) for s in strategies))
+        model_files = set().union(*(model_fields(STRATEGIES.get(s.name).Params) for s in strategies))
         variants = [v.model_copy(update={"params": self._resolve_models(v.params, model_files)}) for v in spec.variants]
         resolved = spec.model_copy(update={"scenario": scenario, "strategies": strategies, "variants": variants})
         for i, strategy in enumerate(strategies):
@@ -231,7 +232,7 @@ class _Checker:
     def strategy(self, strategy: StrategySpec, at: tuple[Any, ...]) -> StrategySpec:
         cls = self._plugin(STRATEGIES, strategy.name, (*at, "name"))
         params = self.params(cls.Params, strategy.params, (*at, "params"))
-        return strategy.model_copy(update={"params": self._resolve_models(params, _model_fields(cls.Params))})
+        return strategy.model_copy(update={"params": self._resolve_models(params, model_fields(cls.Params))})
 
     def runnable(self, strategy: StrategySpec, scenario: ScenarioSpec, at: tuple[Any, ...]) -> None:
         """The strategy drives the scenario's robot kind, and the scene gives it every primitive it needs."""
@@ -258,7 +259,7 @@ class _Checker:
         cls = STRATEGIES.get(strategy.name)
         params = cls.Params.model_validate(strategy.params)
         try:
-            for field in _model_fields(cls.Params):
+            for field in model_fields(cls.Params):
                 value = getattr(params, field)
                 if isinstance(value, str) and not Path(value).is_file():
                     raise MissingModel(Path(value), f"params.{field}: {value} not found")
@@ -313,6 +314,19 @@ class _Checker:
                 for k, v in params.items()}  # fmt: skip
 
 
+def model_digests(spec: CampaignSpec) -> dict[str, str]:
+    """SHA-256 of every model file the campaign's arms read, by its resolved path: what a run's rows depend on
+    beyond code, campaign and seed (`pih check`'s exact mode compares them)."""
+    digests = {}
+    for arm in spec.arms():
+        fields = model_fields(STRATEGIES.get(arm.strategy.name).Params)
+        for name in sorted(fields):
+            value = arm.strategy.params.get(name)
+            if isinstance(value, str) and Path(value).is_file():
+                digests[value] = file_hash(Path(value))
+    return digests
+
+
 def _at(data: Any, path: tuple[Any, ...]) -> Any:
     for key in path:
         if not isinstance(data, dict):
@@ -321,7 +335,7 @@ def _at(data: Any, path: tuple[Any, ...]) -> Any:
     return data
 
 
-def _model_fields(model: type[BaseModel]) -> set[str]:
+def model_fields(model: type[BaseModel]) -> set[str]:
     """The fields of a Params model marked `ModelFile`."""
     return {name for name, info in model.model_fields.items() if any(isinstance(m, ModelFile) for m in info.metadata)}
 

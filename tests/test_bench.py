@@ -1,5 +1,6 @@
-"""The benchmark measures the trial's own physics: its bare replay ends where the trial ended (a measurement,
-not a timed test: nothing here asserts a speed)."""
+"""The benchmark measures the trial's own physics: its bare replay ends where the trial ended; and with
+`--executor dask` it reports every figure of the Dask executor (a measurement, not a timed test: nothing here
+asserts a speed)."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ import re
 import pytest
 from typer.testing import CliRunner
 
-from pih.bench import raw_step_seconds
+from pih.bench import bench_dask, raw_step_seconds
 from pih.cli import app
 from pih.load import load_campaign
 from pih.run.plan import plan
@@ -46,3 +47,22 @@ def test_bench_command_reports_every_figure(write_campaign) -> None:
     assert float(re.search(r"overhead over raw mj_step.*: ([\d.]+)x", text).group(1)) > 0
     assert "raw replays that end in the trial's own final state: 2 of 2" in text
     assert re.search(r"--jobs 2 [\d.]+: [\d.]+x", text)
+
+
+def test_bench_executor_is_process_or_dask(write_campaign) -> None:
+    result = CliRunner().invoke(app, ["bench", str(write_campaign(small_campaign(trials=1))), "--executor", "serial"])
+    assert result.exit_code == 2 and "--executor 'serial': the bench measures process (the default) or dask" in (
+        result.stderr
+    )
+
+
+@pytest.mark.slow  # three LocalClusters, a process pool and a scheduler process: ~6 s
+def test_dask_bench_reports_every_figure(write_campaign) -> None:
+    pytest.importorskip("distributed")
+    spec = load_campaign(write_campaign(small_campaign(trials=2)))
+    text = "\n".join(bench_dask(spec, jobs=2, queued=300, overhead_tasks=40, passes=1))
+    overhead = re.search(r"process pool (-?[\d.]+) ms, dask ([\d.]+) ms", text)
+    assert overhead and float(overhead.group(2)) > 0, text
+    assert re.search(r"1 worker [\d.]+, 2 workers [\d.]+: [\d.]+x", text), text
+    memory = re.search(r"scheduler memory for 300 queued trials: ([\d.]+) MB", text)
+    assert memory and float(memory.group(1)) > 0, text

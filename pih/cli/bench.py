@@ -17,17 +17,37 @@ def bench(
     ] = Path("spiral_60mm"),
     trials: Annotated[int, typer.Option(min=1, metavar="INTEGER", help="Trials to time.")] = 12,
     jobs: Annotated[int, typer.Option(min=2, metavar="INTEGER", help="Workers for the parallel comparison.")] = 2,
+    executor: Annotated[
+        str | None,
+        typer.Option(
+            metavar="NAME",
+            help="process (the default: the physics figures and --jobs scaling), or dask: the Dask executor's "
+            "per-task overhead against the process pool, trials/s on 1 and --jobs workers, scheduler memory.",
+        ),
+    ] = None,
     configs: ConfigsOption = None,
     models: ModelsOption = None,
 ) -> None:
-    """Measure speed: real-time factor, overhead over raw mj_step, and --jobs scaling.
+    """Measure speed: real-time factor, overhead over raw mj_step, and --jobs scaling; or with --executor dask,
+    what the Dask executor costs.
 
-    Example: pih bench spiral_60mm --trials 12
+    \b
+    Examples:
+    pih bench spiral_60mm --trials 12
+    pih bench spiral_60mm --trials 12 --executor dask
     """
-    from pih.bench import bench_campaign
+    from pih.bench import bench_campaign, bench_dask
     from pih.config.project import find_campaign
+    from pih.errors import InputError
     from pih.load import load_campaign
 
+    if executor not in (None, "process", "dask"):
+        raise InputError(f"--executor {executor!r}: the bench measures process (the default) or dask")
+    if executor == "dask":
+        from pih.run.dask_executor import require_distributed
+
+        require_distributed()  # before the process pool's half of the measurement
     spec = load_campaign(find_campaign(path, configs=configs), trials=trials, configs=configs, models=models)
-    for line in bench_campaign(spec, jobs=jobs):
+    lines = bench_dask(spec, jobs=jobs) if executor == "dask" else bench_campaign(spec, jobs=jobs)
+    for line in lines:
         typer.echo(line)

@@ -7,7 +7,7 @@ from typing import Annotated
 import typer
 
 import pih
-from pih.cli import bench, listing, report, run, train, validate
+from pih.cli import bench, check, compare, listing, report, run, schema, train, validate
 from pih.cli.common import ClickStyleCommand
 
 app = typer.Typer(
@@ -51,3 +51,16 @@ app.command(
 app.command("bench", short_help="Measure speed: real-time factor, overhead, --jobs scaling.", cls=ClickStyleCommand)(
     bench.bench
 )
+app.command("schema", short_help="Print the JSON Schema of campaign files, for editors.", cls=ClickStyleCommand)(
+    schema.schema
+)
+app.command(
+    "check",
+    short_help="Check a campaign's run against its expect: block (exit 1 when one falls outside).",
+    cls=ClickStyleCommand,
+)(check.check)
+app.command(
+    "compare",
+    short_help="Compare two runs of one campaign trial by trial (paired, same starts).",
+    cls=ClickStyleCommand,
+)(compare.compare)

@@ -11,7 +11,7 @@ import typer
 from rich.console import Console
 from typer.core import TyperCommand
 
-from pih.errors import CheckFailed, InputError
+from pih.errors import CheckFailed, ExecutorFailed, InputError
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -34,6 +34,18 @@ ConfigsOption = _folder_option(
     "The configs/ folder fragments come from (default: $PIH_CONFIGS, else the nearest configs/ above "
     "the campaign file, else the shipped one).",
 )
+JobsOption = Annotated[int, typer.Option(min=0, metavar="INTEGER", help="Worker processes; 0 means all cores.")]
+ExecutorOption = Annotated[
+    str | None, typer.Option(metavar="NAME", help="Executor (serial, process, dask); default: by --jobs.")
+]
+AddressOption = Annotated[
+    str | None,
+    typer.Option(
+        metavar="URL",
+        help="With --executor dask: the scheduler of a running cluster (tcp://HOST:8786), whose workers run "
+        "the trials (--jobs is then unused); without it, a LocalCluster of --jobs workers.",
+    ),
+]
 ModelsOption = _folder_option(
     "--models",
     "The folder model files are named in (default: $PIH_MODELS, else the project's models/).",
@@ -63,7 +75,8 @@ class ClickStyleCommand(TyperCommand):
 
 
 def exit_codes(fn: Callable[P, R]) -> Callable[P, R]:
-    """Map InputError to exit 2, CheckFailed to exit 1 (each with its message on stderr), Ctrl-C to 130."""
+    """Map InputError to exit 2, CheckFailed and ExecutorFailed to exit 1 (each with its message on stderr), Ctrl-C
+    to 130."""
 
     @functools.wraps(fn)
     def wrapper(*args: P.args, **kwargs: P.kwargs) -> R:
@@ -75,9 +88,14 @@ def exit_codes(fn: Callable[P, R]) -> Callable[P, R]:
         except CheckFailed as exc:
             typer.echo(f"check failed: {exc}", err=True)
             raise typer.Exit(1) from None
+        except ExecutorFailed as exc:
+            typer.echo(f"error: {exc}", err=True)
+            raise typer.Exit(1) from None
         except KeyboardInterrupt:
             typer.echo("interrupted", err=True)
             raise typer.Exit(130) from None
+        except typer.Exit:
+            raise  # the command chose its exit code and said why
         except Exception:
             from pih.cli import interrupted
 

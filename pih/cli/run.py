@@ -2,28 +2,28 @@
 
 from __future__ import annotations
 
-import datetime as dt
 import json
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import Annotated
 
 import typer
 
-from pih.cli.common import ClickStyleCommand, ConfigsOption, ModelsOption, exit_codes, print_summary, stderr
-
-if TYPE_CHECKING:
-    from pih.config import CampaignSpec
+from pih.cli.common import (
+    AddressOption,
+    ClickStyleCommand,
+    ConfigsOption,
+    ExecutorOption,
+    JobsOption,
+    ModelsOption,
+    exit_codes,
+    print_summary,
+    stderr,
+)
 
 app = typer.Typer(
     help="Run a campaign, or replay one trial of a run directory.\n\nExample: pih run campaign quickstart",
     no_args_is_help=True,
 )
-
-
-def default_run_dir(spec: CampaignSpec) -> Path:
-    """results/<campaign>/<time>-<hash>, under the current directory."""
-    stamp = dt.datetime.now().strftime("%Y%m%d-%H%M%S")
-    return Path("results") / spec.name / f"{stamp}-{spec.content_hash()[:8]}"
 
 
 @app.command("campaign", short_help="Run every trial of a campaign and write its run directory.", cls=ClickStyleCommand)
@@ -34,10 +34,9 @@ def campaign(
         int | None, typer.Option(min=1, metavar="INTEGER", help="Run this many trials instead of the campaign's.")
     ] = None,
     seed: Annotated[int | None, typer.Option(min=0, metavar="INTEGER", help="Override the campaign's seed.")] = None,
-    jobs: Annotated[int, typer.Option(min=0, metavar="INTEGER", help="Worker processes; 0 means all cores.")] = 0,
-    executor: Annotated[
-        str | None, typer.Option(metavar="NAME", help="Executor (serial, process); default: by --jobs.")
-    ] = None,
+    jobs: JobsOption = 0,
+    executor: ExecutorOption = None,
+    address: AddressOption = None,
     out: Annotated[
         Path | None,
         typer.Option(metavar="DIR", help="Run directory (default: results/<campaign>/<time>-<hash> here)."),
@@ -54,83 +53,67 @@ def campaign(
 ) -> None:
     """Run every trial of a campaign for every strategy, write the run directory, print the table.
 
-    The last line of stdout is the run directory. Ctrl-C stops cleanly; --resume finishes the run.
+    The last line of stdout is the run directory. Ctrl-C stops cleanly; --resume finishes the run. A lost
+    cluster (--executor dask) exits 1 and leaves the run to --resume too.
 
-    Example: pih run campaign campaigns/spiral_60mm.yaml --jobs 2
+    \b
+    Examples:
+    pih run campaign campaigns/spiral_60mm.yaml --jobs 2
+    pih run campaign campaigns/spiral_60mm.yaml --executor dask --address tcp://10.0.0.5:8786
     """
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
+    from pih.cli.launch import default_run_dir, new_run_files
+    from pih.cli.progress import TrialProgress
     from pih.config.project import find_campaign
-    from pih.config.source import read_yaml
-    from pih.errors import InputError
-    from pih.load import arm_records, load_campaign, project_of
+    from pih.errors import ExecutorFailed, InputError
+    from pih.load import load_campaign
     from pih.report.build import build_report
     from pih.run.executors import default_jobs
     from pih.run.plan import select_strategies
-    from pih.run.provenance import new_manifest
     from pih.run.runner import CampaignInterrupted, run_campaign
     from pih.store import RunDirectory
-    from pih.trial import scene_for
 
     path = find_campaign(path, configs=configs)
     if resume and out is None:
         raise InputError("--resume needs --out RUN_DIR: the run directory to finish")
+    if address is not None and executor is None:
+        raise InputError(f"--address {address}: names a cluster's scheduler; it needs --executor dask")
     spec = load_campaign(path, trials=trials, seed=seed, configs=configs, models=models)
     selected = select_strategies(spec, strategy)
     run_dir = RunDirectory(out or default_run_dir(spec))
-    manifest = None
-    scene_xml = None
-    if not resume:
-        file_trials = (read_yaml(path)[0] or {}).get("trials", spec.trials)
-        manifest = new_manifest(spec, campaign_file=str(path), arms=arm_records(spec),
-                                project=project_of(path, configs=configs, models=models), file_trials=file_trials,
-                                selected=selected if strategy else None)  # fmt: skip
-        scene_xml = scene_for(spec.scenario).spec.to_xml()
-    progress = Progress(
-        TextColumn("{task.description}"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TextColumn("successes {task.fields[successes]}"),
-        TimeRemainingColumn(),
-        console=stderr,
+    manifest, scene_xml = (
+        (None, None)
+        if resume
+        else new_run_files(spec, path, configs=configs, models=models, selected=selected if strategy else None)
     )
-    successes = 0
-    task_id = None
-
-    def on_start(total: int, done: list[dict]) -> None:
-        nonlocal successes, task_id
-        successes = sum(bool(r["success"]) for r in done)
-        progress.start()  # only now: an early error leaves no empty bar behind
-        task_id = progress.add_task(spec.name, total=total, completed=len(done), successes=successes)
-
-    def on_row(row: dict) -> None:
-        nonlocal successes
-        successes += bool(row["success"])
-        progress.update(task_id, advance=1, successes=successes)
-
+    progress = TrialProgress(spec.name)
     try:
         run_campaign(
             spec,
             run_dir,
             jobs=jobs or default_jobs(),
             executor=executor,
+            executor_options={"address": address} if address is not None else None,
             strategies=strategy,
             resume=resume,
             manifest=manifest,
             scene_xml=scene_xml,
-            on_start=on_start,
-            on_row=on_row,
+            on_start=progress.on_start,
+            on_row=progress.on_row,
             on_notice=lambda message: stderr.print(f"warning: {message}"),
         )
-    except CampaignInterrupted as exc:
+    except (CampaignInterrupted, ExecutorFailed) as exc:
         progress.stop()  # before the message: a live bar would overwrite it
-        typer.echo(
-            f"interrupted: {exc}. Resume with:\n  pih run campaign {path} --out {run_dir.path} --resume"
+        again = (
+            f"pih run campaign {path} --out {run_dir.path} --resume"
             + "".join(f" --strategy '{s}'" for s in strategy or [])
             + (f" --trials {trials}" if trials else "")
-            + (f" --seed {seed}" if seed is not None else ""),
-            err=True,
+            + (f" --seed {seed}" if seed is not None else "")
+            + (f" --executor {executor}" if executor else "")
+            + (f" --address {address}" if address else "")
         )
+        if isinstance(exc, ExecutorFailed):  # exit 1 (common.exit_codes): the machinery failed, not the input
+            raise ExecutorFailed(f"{exc}. Resume with:\n  {again}") from None
+        typer.echo(f"interrupted: {exc}. Resume with:\n  {again}", err=True)
         raise typer.Exit(130) from None
     finally:
         progress.stop()

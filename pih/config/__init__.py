@@ -14,6 +14,7 @@ from pih.config.campaign import (
     StrategySpec,
     VariantSpec,
 )
+from pih.config.expect import ArmExpectation, Band, Blessed, Comparison, ExpectSpec
 from pih.config.samplers import (
     AzimuthSweep,
     Fixed,
@@ -28,9 +29,14 @@ from pih.config.scenario import PhysicsSpec, RobotSpec, ScenarioSpec, SensorSpec
 
 __all__ = [
     "Arm",
+    "ArmExpectation",
     "AsTuple",
     "AzimuthSweep",
+    "Band",
+    "Blessed",
     "CampaignSpec",
+    "Comparison",
+    "ExpectSpec",
     "Fixed",
     "InitialErrorSpec",
     "LimitsSpec",

@@ -8,6 +8,7 @@ from typing import Annotated, Any
 from pydantic import Field, NonNegativeFloat, NonNegativeInt, PositiveFloat, PositiveInt, model_validator
 
 from pih.config.base import Strict, deep_merge, spec_hash
+from pih.config.expect import ExpectSpec
 from pih.config.samplers import InitialErrorSpec
 from pih.config.scenario import ScenarioSpec
 from pih.registry import close_matches
@@ -94,6 +95,9 @@ class CampaignSpec(Strict):
     reference: ReferenceSpec | None = None
     trace_trials: list[NonNegativeInt] = []
     variants: list[VariantSpec] = []
+    # What `pih check` holds a run to. Left out of the dump, so neither the hash nor a run's manifest changes when
+    # a campaign is blessed: the expectations are read from the campaign file when a run is checked.
+    expect: Annotated[ExpectSpec | None, Field(exclude=True)] = None
 
     def arms(self) -> list[Arm]:
         """Strategies × variants, in the campaign's order (one arm per strategy when there are no variants)."""
@@ -126,6 +130,12 @@ class CampaignSpec(Strict):
                         f"reference.strategies names {label!r}, which is no strategy label of this campaign"
                         f"{close_matches(label, labels)}; labels: {', '.join(labels)}"
                     )
+        for label in self.expect.labels() if self.expect else []:
+            if label not in labels:
+                raise ValueError(
+                    f"expect names {label!r}, which is no strategy label of this campaign"
+                    f"{close_matches(label, labels)}; labels: {', '.join(labels)}"
+                )
         return self
 
     def content_hash(self) -> str:

@@ -1,4 +1,4 @@
-"""Turn a run directory's trials.jsonl and manifest into summary.csv, report.md and figures.
+"""Turn a run directory's trials.jsonl and manifest into summary.csv, report.md and figures (and, asked, LaTeX).
 
 Reads rows and the manifest only (the manifest records each arm's scene facts): no MuJoCo, no plugin
 beyond the paper sections registered for the run's strategies.
@@ -6,15 +6,16 @@ beyond the paper sections registered for the run's strategies.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import pandas as pd
 
 from pih.report.figures import write_figures
-from pih.report.markdown import render_report
+from pih.report.markdown import report_blocks
 from pih.report.sections import sections_for
 from pih.report.summary import summarise
+from pih.report.table import Block, Table, markdown_lines, tables_of
 from pih.report.view import RunView
 from pih.store import CutLine, RunDirectory
 
@@ -26,20 +27,30 @@ class Report:
     markdown: str
     cut: CutLine | None
     figures: list[Path]
+    tables: list[Table] = field(default_factory=list)  # every table of report.md, in order
+    latex: list[Path] = field(default_factory=list)  # tables/<name>.tex, with --latex
 
 
-def build_report(run_dir: RunDirectory) -> Report:
-    """Write summary.csv, report.md and the figures into the run directory and return what they hold."""
+def build_report(run_dir: RunDirectory, *, latex: bool = False) -> Report:
+    """Write summary.csv, report.md and the figures into the run directory and return what they hold; with
+    `latex`, also each table of report.md as tables/<name>.tex (pih.report.latex)."""
     manifest = run_dir.read_manifest()
     rows, cut = run_dir.read_rows()
     view = RunView(manifest, rows)
     summary = summarise(view)
     figures = write_figures(run_dir.path, view)
-    sections: list[str] = []
+    sections: list[Block] = []
     for section, labels in sections_for(view):
-        sections += section.markdown(view, labels)
+        sections += section.content(view, labels)
         figures += section.figures(view, labels, run_dir.path)
-    markdown = render_report(summary, view, sections, figures)
+    blocks = report_blocks(summary, view, sections, figures)
+    markdown = "\n".join(markdown_lines(blocks)) + "\n"
     run_dir.write_text("summary.csv", summary.to_csv(index=False))
     run_dir.write_text("report.md", markdown)
-    return Report(summary=summary, view=view, markdown=markdown, cut=cut, figures=figures)
+    tables = tables_of(blocks)
+    written = []
+    if latex:
+        from pih.report.latex import write_latex_tables
+
+        written = write_latex_tables(run_dir, tables, title=str(view.campaign.get("name", run_dir.path.name)))
+    return Report(summary=summary, view=view, markdown=markdown, cut=cut, figures=figures, tables=tables, latex=written)

@@ -9,6 +9,7 @@ from pathlib import Path
 import pandas as pd
 
 from pih.report.cells import num, pct, rate_cell
+from pih.report.table import Block, Table, markdown_lines
 from pih.report.view import RunView
 
 TIMES_NOTE = "times are simulated seconds of the successful trials"
@@ -64,28 +65,46 @@ def run_facts(view: RunView) -> list[str]:
     ]
 
 
-def render_report(summary: pd.DataFrame, view: RunView, sections: list[str], figures: list[Path]) -> str:
-    campaign = view.campaign
-    lines = [f"# {campaign['name']}", "", *run_facts(view), ""]
-    description = " ".join(campaign.get("description", "").split())
-    if description:
-        lines += [f"The campaign, as its file describes it: {description}", ""]
-    header, cells = summary_table(summary)
-    lines += ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(row) + " |" for row in cells]
+def summary_block(summary: pd.DataFrame, view: RunView) -> Table:
+    """The summary table as report.md prints it, with the paper's source and notes after it."""
+    header, rows = summary_table(summary)
     reference = view.reference
+    notes = []
     if reference:
-        lines += ["", f"Paper figures: {reference['source']}."]
-        lines += [f"- {label}: {row['note']}" for label, row in reference["strategies"].items() if row.get("note")]
-    lines += sections
-    if figures:
-        lines += ["", "## Figures", ""] + [f"![{f.stem}]({f.name})" for f in figures]
+        notes = [f"Paper figures: {reference['source']}."]
+        notes += [f"- {label}: {row['note']}" for label, row in reference["strategies"].items() if row.get("note")]
+    caption = f"{view.campaign['name']}: each strategy beside the paper's figures"
+    return Table("summary", header, rows, notes=notes, caption=caption)
+
+
+def failures_block(view: RunView) -> Table | None:
+    """Unsuccessful trials counted by strategy, status and the first line of their reason (None if none failed)."""
     failures = Counter(
         (r["strategy"], r["status"], r["reason"].splitlines()[0] if r["reason"] else "")
         for r in view.rows
         if not r["success"]
     )
-    if failures:
-        lines += ["", "## Failures", "", "| strategy | status | reason | trials |", "|---|---|---|---|"]
-        lines += [f"| {s} | {st} | {reason} | {n} |" for (s, st, reason), n in sorted(failures.items())]
-    return "\n".join(lines) + "\n"
+    if not failures:
+        return None
+    rows = [[s, st, reason, str(n)] for (s, st, reason), n in sorted(failures.items())]
+    return Table("failures", ["strategy", "status", "reason", "trials"], rows, title="Failures", level=2)
+
+
+def report_blocks(summary: pd.DataFrame, view: RunView, sections: list[Block], figures: list[Path]) -> list[Block]:
+    """report.md as blocks: what the run is, the summary table, the paper sections, figures and failures."""
+    campaign = view.campaign
+    blocks: list[Block] = [f"# {campaign['name']}", "", *run_facts(view), ""]
+    description = " ".join(campaign.get("description", "").split())
+    if description:
+        blocks += [f"The campaign, as its file describes it: {description}", ""]
+    blocks += [summary_block(summary, view), *sections]
+    if figures:
+        blocks += ["", "## Figures", ""] + [f"![{f.stem}]({f.name})" for f in figures]
+    if (failures := failures_block(view)) is not None:
+        blocks += ["", failures]
+    return blocks
+
+
+def render_report(summary: pd.DataFrame, view: RunView, sections: list[Block], figures: list[Path]) -> str:
+    """report.md's text."""
+    return "\n".join(markdown_lines(report_blocks(summary, view, sections, figures))) + "\n"

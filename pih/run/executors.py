@@ -2,7 +2,10 @@
 
 An executor maps a picklable function over tasks and yields results as they finish, in any order. `serial`
 runs them in this process; `process` in a pool of worker processes (workers ignore Ctrl-C: the parent alone
-handles it and stops the pool). A distributed engine needs only the same two methods.
+handles it and stops the pool); `dask` (`pih.run.dask_executor`, the `pih[dask]` extra) on a Dask cluster. A
+distributed engine needs only the same two methods; `prepare` (optional) checks, before anything is written,
+that the tasks can run where they will, and `options` names the keyword options its constructor takes (the
+CLI's `--address`).
 """
 
 from __future__ import annotations
@@ -12,9 +15,10 @@ import multiprocessing
 import os
 import signal
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import Any, ClassVar
 
+from pih.errors import InputError
 from pih.registry import Registry
 
 
@@ -22,6 +26,7 @@ class Executor(ABC):
     """Runs tasks and yields their results as they finish (in any order)."""
 
     name: ClassVar[str]
+    options: ClassVar[frozenset[str]] = frozenset()  # keyword options of the constructor beyond `jobs`
 
     def __init__(self, jobs: int) -> None:
         self.jobs = jobs
@@ -29,8 +34,12 @@ class Executor(ABC):
     @abstractmethod
     def map_unordered(self, fn: Callable[[Any], Any], tasks: Iterable[Any]) -> Iterator[Any]: ...
 
+    def prepare(self, tasks: Sequence[Any]) -> None:  # noqa: B027 - nothing to check where tasks run here
+        """Check that `tasks` can run where this executor runs them (an InputError if not), before the runner
+        writes anything."""
+
     def close(self) -> None:  # noqa: B027 - nothing to stop for executors that run in this process
-        """Stop at once, dropping unfinished work (used on Ctrl-C)."""
+        """Stop at once, dropping unfinished work (on Ctrl-C); after the last result, release what is held."""
 
 
 class SerialExecutor(Executor):
@@ -69,7 +78,7 @@ class ProcessPoolExecutor(Executor):
         self._pool.shutdown()
 
     def close(self) -> None:
-        for process in list(getattr(self._pool, "_processes", {}).values()):
+        for process in list((getattr(self._pool, "_processes", None) or {}).values()):  # None once shut down
             process.terminate()
         self._pool.shutdown(wait=False, cancel_futures=True)
 
@@ -77,11 +86,24 @@ class ProcessPoolExecutor(Executor):
 EXECUTORS: Registry[Executor] = Registry("executor", "pih.executors")
 
 
-def make_executor(jobs: int, name: str | None = None) -> Executor:
-    """The named executor with `jobs` workers; without a name, serial for one job and a process pool otherwise."""
-    if name is None:
-        name = "serial" if jobs <= 1 else "process"
-    return EXECUTORS.get(name)(jobs)
+def executor_class(jobs: int, name: str | None = None, options: Iterable[str] = ()) -> type[Executor]:
+    """The executor `make_executor` would make, after checking it takes `options` (an InputError naming them)."""
+    name = name or ("serial" if jobs <= 1 else "process")
+    cls = EXECUTORS.get(name)
+    unknown = sorted(set(options) - cls.options)
+    if unknown:
+        flags = ", ".join(f"--{option}" for option in unknown)
+        raise InputError(
+            f"{flags}: executor {name!r} takes no such option (it runs its workers on this machine); it is for an "
+            "executor that connects to a cluster, such as --executor dask"
+        )
+    return cls
+
+
+def make_executor(jobs: int, name: str | None = None, **options: Any) -> Executor:
+    """The named executor with `jobs` workers and its keyword `options`; without a name, serial for one job and a
+    process pool otherwise."""
+    return executor_class(jobs, name, options)(jobs, **options)
 
 
 def default_jobs() -> int:

@@ -4,6 +4,7 @@ library versions, host, paths and times. Versions are read from package metadata
 from __future__ import annotations
 
 import datetime as dt
+import hashlib
 import os
 import platform
 import socket
@@ -28,11 +29,12 @@ def new_manifest(
     project: Project | None = None,
     file_trials: int | None = None,
     selected: list[str] | None = None,
+    model_files: dict[str, str] | None = None,
 ) -> dict[str, Any]:
     """The manifest of a new run: resolved spec, its hash and seed, the arms' facts, versions, host, time.
 
     `file_trials` is the campaign file's own trial count when `--trials` overrode it; `selected` the labels
-    `--strategy` chose (None: all).
+    `--strategy` chose (None: all); `model_files` the SHA-256 of each model file the arms read, by path.
     """
     return {
         "pih_manifest": 2,
@@ -44,8 +46,9 @@ def new_manifest(
         "seed": spec.seed,
         "arms": arms,
         "paths": {"configs": str(project.configs), "models": str(project.models)} if project else None,
+        "model_files": model_files or {},
         "code": code_version(),
-        "versions": {"python": platform.python_version(), **{name: _version(name) for name in LIBRARIES}},
+        "versions": {"python": platform.python_version(), **{name: library_version(name) for name in LIBRARIES}},
         "host": {"name": socket.gethostname(), "platform": platform.platform(), "cpus": os.cpu_count()},
         "started": now(),
         "command": sys.argv,
@@ -65,14 +68,25 @@ def code_version() -> dict[str, Any]:
 
     commit = git("rev-parse", "HEAD") if (here.parent / ".git").exists() else None
     dirty = git("status", "--porcelain", "--untracked-files=no") if commit else None
-    return {"version": pih.__version__, "commit": commit, "dirty": bool(dirty) if commit else None}
+    return {"version": pih.__version__, "commit": commit, "dirty": bool(dirty) if commit else None,
+            "source_sha256": source_hash(here)}  # fmt: skip
+
+
+def source_hash(package: Path) -> str:
+    """SHA-256 of every Python source of the package (names and bytes): what decides whether two runs ran the
+    same code, in a checkout or an installed wheel alike, whatever else a commit changed."""
+    digest = hashlib.sha256()
+    for path in sorted(package.rglob("*.py")):
+        digest.update(path.relative_to(package).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
+    return digest.hexdigest()
 
 
 def now() -> str:
     return dt.datetime.now(dt.UTC).isoformat(timespec="seconds")
 
 
-def _version(name: str) -> str | None:
+def library_version(name: str) -> str | None:
+    """An installed distribution's version, None when it is not installed."""
     try:
         return version(name)
     except PackageNotFoundError:

@@ -1,23 +1,24 @@
 """Run a planned campaign on an executor, recording each row (and its artifacts) as its trial finishes.
 
 The runner knows nothing about physics: it hands `TrialTask`s to `run_trial` through an executor and writes
-what comes back. Ctrl-C leaves a run directory marked `interrupted` that `--resume` finishes; so does a kill.
+what comes back. Ctrl-C leaves a run directory marked `interrupted` that `--resume` finishes; so do a kill and
+an executor's failure (`ExecutorFailed`: a Dask scheduler lost).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from pih.config import CampaignSpec
-from pih.errors import InputError
+from pih.errors import ExecutorFailed, InputError
 from pih.rows import Row, row_key
-from pih.run.executors import EXECUTORS, make_executor
+from pih.run.executors import Executor, executor_class, make_executor
 from pih.run.plan import plan
 from pih.run.provenance import new_manifest, now
 from pih.store import RunDirectory
-from pih.trial import TrialResult, run_trial
+from pih.trial import TrialResult, TrialTask, run_trial
 
 
 class CampaignInterrupted(Exception):
@@ -38,6 +39,7 @@ def run_campaign(
     *,
     jobs: int = 1,
     executor: str | None = None,
+    executor_options: Mapping[str, Any] | None = None,
     strategies: list[str] | None = None,
     resume: bool = False,
     manifest: dict[str, Any] | None = None,
@@ -49,59 +51,84 @@ def run_campaign(
     """Run (or finish, with `resume`) the campaign into `run_dir`; rows are appended as trials end.
 
     `manifest` is a new run's manifest (see `provenance.new_manifest`; a minimal one if None); on resume the
-    run's own is read. `on_notice` hears what a resume repaired.
+    run's own is read. `executor_options` go to the executor's constructor (`address` for dask). `on_notice`
+    hears what a resume repaired. The executor is made and prepared before anything is written (a new run's
+    directory is not even created): a cluster that cannot be reached, or whose workers lack a model file, is an
+    InputError that leaves nothing behind. An `ExecutorFailed` mid-run leaves the run interrupted, resumable.
     """
     tasks = plan(spec, strategies=strategies)
     keys = {t.key for t in tasks}
-    if executor is not None:
-        EXECUTORS.get(executor)  # an unknown name is refused before anything is written
+    options = dict(executor_options or {})
+    if executor is not None or options:
+        executor_class(jobs, executor, options)  # an unknown name or option is refused before anything is written
     if resume and not run_dir.exists():
         raise InputError(f"{run_dir.path}: no run to resume ({run_dir.manifest_path.name} not found)")
     if not resume and run_dir.path.exists() and any(run_dir.path.iterdir()):
         raise InputError(f"{run_dir.path}: already holds files; pass --resume to finish that run, or another --out")
 
-    with run_dir.lock():
-        if resume:
-            manifest = run_dir.read_manifest()
-            _refuse_changed(run_dir, manifest, spec)
-            rows, cut = run_dir.read_rows(repair=True)
-            if cut is not None and on_notice is not None:
-                on_notice(
-                    f"{run_dir.trials_path}: dropped the last line, cut short when the run was stopped "
-                    f"({cut.describe()}); that trial runs again now"
-                )
-        else:
-            rows = []
-            manifest = dict(manifest) if manifest is not None else new_manifest(spec, campaign_file=None, arms=[])
-            if scene_xml is not None:
-                run_dir.write_text("scene.xml", scene_xml)
-        done = {row_key(r) for r in rows}
-        todo = [t for t in tasks if t.key not in done]
-        manifest.update(status="running", resumed=manifest.get("resumed", 0) + int(resume))
-        run_dir.write_manifest(manifest)
-        if on_start:
-            on_start(len(tasks), [r for r in rows if row_key(r) in keys])
-        pool = make_executor(min(jobs, max(1, len(todo))), executor)
-        finished: list[Row] = []
-        try:
-            result: TrialResult
-            for result in pool.map_unordered(run_trial, todo):
-                for artifact in result.artifacts:
-                    run_dir.write_artifact(artifact)
-                run_dir.append(result.row)
-                finished.append(result.row)
-                if on_row:
-                    on_row(result.row)
-        except KeyboardInterrupt:
-            pool.close()
-            manifest.update(status="interrupted", interrupted=now())
+    pool: Executor | None = None
+    try:
+        if not resume:
+            pool = _start_executor(jobs, executor, options, tasks)
+        with run_dir.lock():
+            if resume:
+                manifest = run_dir.read_manifest()
+                _refuse_changed(run_dir, manifest, spec)
+                rows, cut = run_dir.read_rows(repair=True)
+                if cut is not None and on_notice is not None:
+                    on_notice(
+                        f"{run_dir.trials_path}: dropped the last line, cut short when the run was stopped "
+                        f"({cut.describe()}); that trial runs again now"
+                    )
+            else:
+                rows = []
+                manifest = dict(manifest) if manifest is not None else new_manifest(spec, campaign_file=None, arms=[])
+                if scene_xml is not None:
+                    run_dir.write_text("scene.xml", scene_xml)
+            done = {row_key(r) for r in rows}
+            todo = [t for t in tasks if t.key not in done]
+            if pool is None:
+                pool = _start_executor(jobs, executor, options, todo)
+            manifest.update(status="running", resumed=manifest.get("resumed", 0) + int(resume))
             run_dir.write_manifest(manifest)
-            raise CampaignInterrupted(
-                f"{len(finished)} trials recorded this time, {len(todo) - len(finished)} left"
-            ) from None
-        manifest.update(status="complete", finished=now())
-        run_dir.write_manifest(manifest)
+            if on_start:
+                on_start(len(tasks), [r for r in rows if row_key(r) in keys])
+            finished: list[Row] = []
+            try:
+                result: TrialResult
+                for result in pool.map_unordered(run_trial, todo):
+                    for artifact in result.artifacts:
+                        run_dir.write_artifact(artifact)
+                    run_dir.append(result.row)
+                    finished.append(result.row)
+                    if on_row:
+                        on_row(result.row)
+            except (KeyboardInterrupt, ExecutorFailed) as exc:
+                pool.close()
+                manifest.update(status="interrupted", interrupted=now())
+                run_dir.write_manifest(manifest)
+                counts = f"{len(finished)} trials recorded this time, {len(todo) - len(finished)} left"
+                if isinstance(exc, ExecutorFailed):
+                    raise ExecutorFailed(f"{exc}; {counts}") from None
+                raise CampaignInterrupted(counts) from None
+            manifest.update(status="complete", finished=now())
+            run_dir.write_manifest(manifest)
+    finally:
+        if pool is not None:
+            pool.close()
     return RunSummary(run_dir=run_dir, rows=rows + finished, ran=len(finished), skipped=len(tasks) - len(todo))
+
+
+def _start_executor(jobs: int, name: str | None, options: dict[str, Any], todo: list[TrialTask]) -> Executor:
+    """The executor for `todo` (no more workers than trials), checked to run them where it will; with nothing
+    left to run (a resume of a finished run), the serial one: no cluster is started for no trial."""
+    pool = make_executor(min(jobs, max(1, len(todo))), name, **options) if todo else make_executor(1)
+    try:
+        pool.prepare(todo)
+    except BaseException:
+        pool.close()
+        raise
+    return pool
 
 
 def _refuse_changed(run_dir: RunDirectory, manifest: dict[str, Any], spec: CampaignSpec) -> None:

@@ -22,7 +22,20 @@ runner = CliRunner()
 
 @pytest.mark.parametrize(
     "command",
-    [[], ["run"], ["run", "campaign"], ["run", "trial"], ["report"], ["validate"], ["list"], ["bench"], ["train"]],
+    [
+        [],
+        ["run"],
+        ["run", "campaign"],
+        ["run", "trial"],
+        ["report"],
+        ["validate"],
+        ["list"],
+        ["bench"],
+        ["train"],
+        ["check"],
+        ["compare"],
+        ["schema"],
+    ],
 )
 def test_every_command_explains_itself_with_an_example(command: list[str]) -> None:
     result = runner.invoke(app, [*command, "--help"])
@@ -134,9 +147,10 @@ def test_resume_needs_out_and_unknown_strategy_filter(write_campaign) -> None:
 
 def test_an_unknown_executor_is_refused_before_anything_is_written(write_campaign, tmp_path: Path) -> None:
     out = tmp_path / "run"
-    args = ["run", "campaign", str(write_campaign(small_campaign(trials=1))), "--out", str(out), "--executor", "dask"]
+    args = ["run", "campaign", str(write_campaign(small_campaign(trials=1))), "--out", str(out), "--executor", "ray"]
     result = runner.invoke(app, args)
-    assert result.exit_code == 2 and "unknown executor 'dask'" in result.stderr and "process, serial" in result.stderr
+    assert result.exit_code == 2 and "unknown executor 'ray'" in result.stderr
+    assert "dask, process, serial" in result.stderr
     assert not out.exists()
     serial = runner.invoke(app, [*args[:-1], "serial"])
     assert serial.exit_code == 0, serial.output

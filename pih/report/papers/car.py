@@ -8,15 +8,16 @@ from pathlib import Path
 import pandas as pd
 
 from pih.report.figures import trace_subject
-from pih.report.papers.car_diagnosis import diagnosis_markdown
+from pih.report.papers.car_diagnosis import diagnosis_blocks
 from pih.report.papers.car_figures import (
     contact_moves_figure,
     start_positions_figure,
     success_distribution_figure,
     turning_path_figure,
 )
-from pih.report.papers.car_tables import table_i_markdown, table_ii_markdown, with_top_distance
+from pih.report.papers.car_tables import table_i_table, table_ii_blocks, with_top_distance
 from pih.report.sections import PaperSection
+from pih.report.table import Block
 from pih.report.view import RunView
 from pih.store import label_slug, trace_name
 
@@ -45,16 +46,16 @@ class CaRSection(PaperSection):
 
     name = "car"
 
-    def markdown(self, view: RunView, labels: list[str]) -> list[str]:
-        lines: list[str] = []
+    def content(self, view: RunView, labels: list[str]) -> list[Block]:
+        lines: list[Block] = []
         for label in labels:
             group = _arm_frame(view, label)
-            lines += ["", *table_ii_markdown(label, group, _table_reference(view, label))]
+            lines += ["", *table_ii_blocks(label, group, _table_reference(view, label))]
             hole = view.arm(label).fact_mm("hole_radius")
             clearance = view.arm(label).fact_mm("radial_clearance")
             diameters = {} if hole is None or clearance is None else {
                 "hole_diameter_mm": 2 * hole, "peg_diameter_mm": 2 * (hole - clearance)}  # fmt: skip
-            diagnosis = diagnosis_markdown(label, group, **diameters)
+            diagnosis = diagnosis_blocks(label, group, **diameters)
             lines += ["", *diagnosis] if diagnosis else []
         return lines
 
@@ -97,6 +98,6 @@ class ContactEstimateSection(PaperSection):
 
     name = "contact_estimate"
 
-    def markdown(self, view: RunView, labels: list[str]) -> list[str]:
+    def content(self, view: RunView, labels: list[str]) -> list[Block]:
         groups = [(label, view.group(label)) for label in labels]
-        return ["", *table_i_markdown(groups, view.reference.get("strategies", {}))]
+        return ["", table_i_table(groups, view.reference.get("strategies", {}))]

@@ -17,6 +17,7 @@ import pandas as pd
 
 from pih.report.cells import num, pct
 from pih.report.frames import column, ok_rows
+from pih.report.table import Block, Table, markdown_lines
 
 GROUPINGS = (  # attempt column, its title in the table
     ("rim_landed", "lowest rim point over the"),
@@ -54,11 +55,14 @@ def attempts_frame(group: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(records, columns=columns)
 
 
-def _counts(frame: pd.DataFrame) -> str:
-    """Attempts | released | confirmed | inserted | inserted share, as table cells."""
+def _counts(frame: pd.DataFrame) -> list[str]:
+    """Attempts, released, confirmed, inserted, inserted share: table cells."""
     n, inserted = len(frame), int(frame["inserted"].sum())
-    return (f"{n} | {int(frame['released'].sum())} | {int(frame['confirmed'].sum())} | {inserted} | "
-            f"{pct(inserted / n if n else None)}")  # fmt: skip
+    return [str(n), str(int(frame["released"].sum())), str(int(frame["confirmed"].sum())), str(inserted),
+            pct(inserted / n if n else None)]  # fmt: skip
+
+
+COUNT_HEADER = ["attempts", "released", "confirmed", "inserted", "inserted share"]
 
 
 def wedge_depth_mm(tilt_deg: float, hole_diameter_mm: float, peg_diameter_mm: float) -> float:
@@ -93,39 +97,41 @@ def false_release_lines(group: pd.DataFrame, hole_diameter_mm: float, peg_diamet
     return lines
 
 
-def diagnosis_markdown(
+def diagnosis_blocks(
     label: str, group: pd.DataFrame, *, hole_diameter_mm: float | None = None, peg_diameter_mm: float | None = None
-) -> list[str]:
+) -> list[Block]:
     """The per-attempt diagnosis of one CaR arm: outcome by contact state, where corrections moved the rim and,
     given the diameters, where the pegs the paper's criterion passes but the ground truth does not stopped."""
     attempts = attempts_frame(group)
     if attempts.empty:
         return []
-    lines = [
-        f"### Why attempts fail: {label}",
-        "",
+    intro = [
         "Each attempt that pressed and turned, by its ground-truth contact state at the start of the turn",
         "(not in the paper). *Released*: the axial reading came back within 1 N of f_free; *confirmed*: the gripper's",
         "height confirmed the drop (the paper's success); *inserted*: at depth within the clearance (ground truth).",
-        "",
-        "| state | attempts | released | confirmed | inserted | inserted share |",
-        "|---|---|---|---|---|---|",
     ]
+    rows = []
     for name, title in GROUPINGS:
         for value, part in attempts.groupby(attempts[name].astype(str), sort=True):
-            lines.append(f"| {title}: {value} | {_counts(part)} |")
+            rows.append([f"{title}: {value}", *_counts(part)])
+    blocks: list[Block] = [Table(f"car-diagnosis {label}", ["state", *COUNT_HEADER], rows,
+                                 title=f"Why attempts fail: {label}", intro=intro)]  # fmt: skip
     corrected = attempts[attempts["previous_rim"].notna()]
     if len(corrected):
-        lines += [
-            "",
-            "After a correction (the attempt before it pressed and turned): where the lowest rim point moved.",
-            "",
-            "| before → after | attempts | released | confirmed | inserted | inserted share |",
-            "|---|---|---|---|---|---|",
-        ]
         moves = corrected["previous_rim"].astype(str) + " → " + corrected["rim_landed"].astype(str)
-        for move, part in corrected.groupby(moves, sort=True):
-            lines.append(f"| {move} | {_counts(part)} |")
+        rows = [[move, *_counts(part)] for move, part in corrected.groupby(moves, sort=True)]
+        intro = ["After a correction (the attempt before it pressed and turned): where the lowest rim point moved."]
+        caption = f"Why attempts fail: {label}, where a correction moved the lowest rim point"
+        blocks += ["", Table(f"car-diagnosis-moves {label}", ["before → after", *COUNT_HEADER], rows, intro=intro,
+                             caption=caption)]  # fmt: skip
     if hole_diameter_mm is not None and peg_diameter_mm is not None:
-        lines += false_release_lines(group, hole_diameter_mm, peg_diameter_mm)
-    return lines
+        blocks += false_release_lines(group, hole_diameter_mm, peg_diameter_mm)
+    return blocks
+
+
+def diagnosis_markdown(
+    label: str, group: pd.DataFrame, *, hole_diameter_mm: float | None = None, peg_diameter_mm: float | None = None
+) -> list[str]:
+    """Markdown of the per-attempt diagnosis (`diagnosis_blocks`)."""
+    blocks = diagnosis_blocks(label, group, hole_diameter_mm=hole_diameter_mm, peg_diameter_mm=peg_diameter_mm)
+    return markdown_lines(blocks)

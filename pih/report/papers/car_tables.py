@@ -16,6 +16,7 @@ import pandas as pd
 from pih.report.cells import num, pct, rate_cell
 from pih.report.frames import column, ok_rows
 from pih.report.stats import mean_interval, wilson_interval
+from pih.report.table import Block, Table, markdown_lines
 
 
 def top_of_peg_xy_mm(frame: pd.DataFrame, peg_length_mm: float) -> tuple[pd.Series, pd.Series]:
@@ -81,27 +82,27 @@ def table_ii(group: pd.DataFrame) -> list[dict[str, Any]]:
     return rows
 
 
-def table_ii_markdown(label: str, group: pd.DataFrame, reference: dict[str, Any]) -> list[str]:
-    """Markdown of Table II for one arm, each row beside the paper's figure where the paper gives one."""
+TABLE_II_HEADER = ["row", "trials", "success (95 % CI)", "paper success", "inserted (95 % CI)",
+                   "released, not inserted", "mean time s", "paper mean s"]  # fmt: skip
+
+
+def table_ii_blocks(label: str, group: pd.DataFrame, reference: dict[str, Any]) -> list[Block]:
+    """Table II for one arm, each row beside the paper's figure where the paper gives one (a note asking for a
+    rerun instead, for rows from before the release record)."""
     if len(group) and "released_attempt" not in group:
         return [f"### Table II: {label}", "", "These rows predate the release record (`released_attempt`) that the "
                 "paper's criterion needs: run the campaign again to rebuild the table."]  # fmt: skip
     ok = ok_rows(group)
     left_out = len(group) - len(ok)
-    lines = [
-        f"### Table II: {label}",
-        "",
+    intro = [
         "Distances are of the top of the peg at the start (paper 001, III-D). *Success* is the paper's criterion",
         "(III-C: while turning, the axial reading came back within 1 N of f_free, and the gripper's height confirmed",
         "the drop); *inserted* is the ground truth beside it (tip at depth within the clearance); *released, not",
         "inserted* counts the trials the first calls a success and the second does not. Correction rows are over",
         "all trials; times are simulated seconds of the successes (paper's criterion).",
         *([f"{left_out} invalid or error trial(s) are left out of every rate."] if left_out else []),
-        "",
-        "| row | trials | success (95 % CI) | paper success | inserted (95 % CI) | released, not inserted |"
-        " mean time s | paper mean s |",
-        "|---|---|---|---|---|---|---|---|",
     ]
+    cells = []
     rows = table_ii(ok)
     for row in rows:
         paper = reference.get(row["row"], {})
@@ -109,15 +110,18 @@ def table_ii_markdown(label: str, group: pd.DataFrame, reference: dict[str, Any]
         trials = f"{row['successes']} of {row['trials']}" if by_attempt else str(row["trials"])
         inserted = (f"{row['inserted']} of {row['successes']}" if by_attempt
                     else rate_cell(row["inserted_rate"], row["inserted_ci_low"], row["inserted_ci_high"]))  # fmt: skip
-        lines.append(
-            f"| {row['row']} | {trials} | {rate_cell(row['success_rate'], row['ci_low'], row['ci_high'])} | "
-            f"{pct(paper.get('success_rate'))} | {inserted} | {row['false_releases']} | "
-            f"{num(row['mean_time_s'])} | {num(paper.get('mean_time_s'))} |"
-        )
+        cells.append([row["row"], trials, rate_cell(row["success_rate"], row["ci_low"], row["ci_high"]),
+                      pct(paper.get("success_rate")), inserted, str(row["false_releases"]), num(row["mean_time_s"]),
+                      num(paper.get("mean_time_s"))])  # fmt: skip
     unmatched = sorted(set(reference) - {r["row"] for r in rows})
-    lines += [f"| {name} (paper only) | – | – | {pct(reference[name].get('success_rate'))} | – | – | – | "
-              f"{num(reference[name].get('mean_time_s'))} |" for name in unmatched]  # fmt: skip
-    return lines
+    cells += [[f"{name} (paper only)", "–", "–", pct(reference[name].get("success_rate")), "–", "–", "–",
+               num(reference[name].get("mean_time_s"))] for name in unmatched]  # fmt: skip
+    return [Table(f"car-table-ii {label}", TABLE_II_HEADER, cells, title=f"Table II: {label}", intro=intro)]
+
+
+def table_ii_markdown(label: str, group: pd.DataFrame, reference: dict[str, Any]) -> list[str]:
+    """Markdown of Table II for one arm (`table_ii_blocks`)."""
+    return markdown_lines(table_ii_blocks(label, group, reference))
 
 
 ESTIMATE_METHODS = (  # row field, the method's name in Table I
@@ -143,20 +147,19 @@ def mean_abs_error_interval(group: pd.DataFrame, field: str) -> tuple[float, flo
     return mean_interval(by_direction.to_numpy())
 
 
-def table_i_markdown(groups: list[tuple[str, pd.DataFrame]], reference: dict[str, Any]) -> list[str]:
+TABLE_I_HEADER = ["set-up", "method", "estimates", "mean abs error ° (95 % CI)", "std °", "max °",
+                  "paper mean abs error °", "paper std °"]  # fmt: skip
+
+
+def table_i_table(groups: list[tuple[str, pd.DataFrame]], reference: dict[str, Any]) -> Table:
     """Table I: mean absolute error of the contact-direction estimate per arm and method, beside the paper's
     (III-B tests the II-C method: the paper's figures sit on its rows)."""
-    lines = [
-        "### Table I: contact-direction estimate",
-        "",
+    intro = [
         "Error of the estimated contact direction against the true one (the azimuth the peg leans toward). III-B",
         "tests the method of II-C; the simplified method of III-C (the one CaR corrects with) is shown below it.",
         "The interval is over directions (each direction's repetitions averaged first).",
-        "",
-        "| set-up | method | estimates | mean abs error ° (95 % CI) | std ° | max ° | paper mean abs error ° |"
-        " paper std ° |",
-        "|---|---|---|---|---|---|---|---|",
     ]
+    rows = []
     for label, group in groups:
         paper = reference.get(label, {})
         for field, method in ESTIMATE_METHODS:
@@ -167,9 +170,12 @@ def table_i_markdown(groups: list[tuple[str, pd.DataFrame]], reference: dict[str
             low, high = mean_abs_error_interval(group, field)
             interval = "" if math.isnan(low) else f" [{num(low)}, {num(high)}]"
             theirs = field == "estimate_deg"
-            lines.append(
-                f"| {label} | {method} | {len(errors)} of {len(group)} | {num(mean)}{interval} | {num(std)} | "
-                f"{num(worst)} | {num(paper.get('mean_abs_error_deg')) if theirs else '–'} | "
-                f"{num(paper.get('std_error_deg')) if theirs else '–'} |"
-            )
-    return lines
+            rows.append([label, method, f"{len(errors)} of {len(group)}", f"{num(mean)}{interval}", num(std),
+                         num(worst), num(paper.get("mean_abs_error_deg")) if theirs else "–",
+                         num(paper.get("std_error_deg")) if theirs else "–"])  # fmt: skip
+    return Table("car-table-i", TABLE_I_HEADER, rows, title="Table I: contact-direction estimate", intro=intro)
+
+
+def table_i_markdown(groups: list[tuple[str, pd.DataFrame]], reference: dict[str, Any]) -> list[str]:
+    """Markdown of Table I (`table_i_table`)."""
+    return table_i_table(groups, reference).markdown()

@@ -22,6 +22,7 @@ from pih.report.frames import column, ok_rows, success_times
 from pih.report.papers.huang_circular_figures import bias_sweep_figure, spiral_time_figure
 from pih.report.sections import PaperSection
 from pih.report.stats import mean_interval, wilson_interval
+from pih.report.table import Block, Table
 from pih.report.view import ArmInfo, RunView
 
 COINCIDENCE = "coincidence"
@@ -105,33 +106,28 @@ class SpiralSection(PaperSection):
             return (None if paper.empty else float(paper.iloc[0])), None
         return float(paper.iloc[0]), implied_pv_mm2_s(float(paper.iloc[0]), radius)
 
-    def markdown(self, view: RunView, labels: list[str]) -> list[str]:
+    def content(self, view: RunView, labels: list[str]) -> list[Block]:
         points = self.points(view, labels)
         if points.empty:
             return []
-        lines = [
-            "", "### Archimedes spiral: time against pitch × speed (paper 000, Table 2 gives neither)", "",
-            "| arm | pitch (mm) | speed (mm/s) | p·v (mm²/s) | trials | success [95 % CI] | mean time (s) [95 % CI]"
-            " | π·mean(d²)/(p·v) (s) | paper (s) |",
-            "|---|---|---|---|---|---|---|---|---|",
-        ]  # fmt: skip
-        for r in points.itertuples():
-            lines.append(f"| {r.label} | {r.pitch_mm:g} | {r.speed_mm_s:g} | {r.pv_mm2_s:.4g} | {r.trials} | "
-                         f"{r.success} | {r.time} | {num(r.predicted_s)} | {num(r.paper_s)} |")  # fmt: skip
-        paper_s, implied = self.implied(view, points)
-        lines += [
-            "",
+        header = ["arm", "pitch (mm)", "speed (mm/s)", "p·v (mm²/s)", "trials", "success [95 % CI]",
+                  "mean time (s) [95 % CI]", "π·mean(d²)/(p·v) (s)", "paper (s)"]  # fmt: skip
+        rows = [[r.label, f"{r.pitch_mm:g}", f"{r.speed_mm_s:g}", f"{r.pv_mm2_s:.4g}", str(r.trials), r.success,
+                 r.time, num(r.predicted_s), num(r.paper_s)] for r in points.itertuples()]  # fmt: skip
+        notes = [
             "A start d from the hole is passed after about π·d²/(p·v) (the column, from this run's own starts); the"
             " time adds the touch-down (0.35 s) and the insertion.",
         ]
+        paper_s, implied = self.implied(view, points)
         if implied is not None:
             radius = disc_radius_mm(view)
-            lines.append(
+            notes.append(
                 f"The paper's {paper_s:g} s from starts uniform within R = {radius:g} mm implies p·v = π·(R²/2)/T = "
                 f"{implied:.5f} mm²/s: a reference derived from its outcome, printed beside and never used as a "
                 "parameter. The spiral's default p·v is reasoned from the fit (pitch < 2c, speed the robot's)."
             )
-        return lines
+        title = "Archimedes spiral: time against pitch × speed (paper 000, Table 2 gives neither)"
+        return ["", Table("spiral-time-vs-pv", header, rows, title=title, notes=notes)]
 
     def figures(self, view: RunView, labels: list[str], folder: Path) -> list[Path]:
         points = self.points(view, labels)
@@ -221,26 +217,21 @@ class PositionVectorSection(PaperSection):
             })  # fmt: skip
         return pd.DataFrame(rows)
 
-    def markdown(self, view: RunView, labels: list[str]) -> list[str]:
+    def content(self, view: RunView, labels: list[str]) -> list[Block]:
         points = self.points(view, labels)
         if points.empty:
             return []
-        lines = [
-            "", "### Position vector: classifications and the sensor's zero error (paper 000, Table 2)", "",
-            "| arm | zero error ±F (N), ±M (N·m) | move speed (mm/s) | classifications | accuracy [95 % CI] | paper |"
-            " radial domain right | angular domain right | success [95 % CI] | mean time (s) [95 % CI] | paper (s) |",
-            "|---|---|---|---|---|---|---|---|---|---|---|",
-        ]  # fmt: skip
+        header = ["arm", "zero error ±F (N), ±M (N·m)", "move speed (mm/s)", "classifications", "accuracy [95 % CI]",
+                  "paper", "radial domain right", "angular domain right", "success [95 % CI]",
+                  "mean time (s) [95 % CI]", "paper (s)"]  # fmt: skip
+        rows = []
         for r in points.itertuples():
             low, high = r.accuracy_low, r.accuracy_high
             speed = "–" if r.speed_mm_s is None or pd.isna(r.speed_mm_s) else f"{r.speed_mm_s:g}"
-            lines.append(
-                f"| {r.label} | {_pair(r.bias_force_n, r.bias_moment_nm)} | {speed} | {r.classifications} | "
-                f"{pct(r.accuracy)} [{pct(low)}, {pct(high)}] | {pct(r.paper_accuracy)} | {pct(r.radial)} | "
-                f"{pct(r.angular)} | {r.success} | {r.time} | {num(r.paper_s)} |"
-            )
-        lines += [
-            "",
+            rows.append([r.label, _pair(r.bias_force_n, r.bias_moment_nm), speed, str(r.classifications),
+                         f"{pct(r.accuracy)} [{pct(low)}, {pct(high)}]", pct(r.paper_accuracy), pct(r.radial),
+                         pct(r.angular), r.success, r.time, num(r.paper_s)])  # fmt: skip
+        notes = [
             "Accuracy is correct / all classifications over the arm's trials (how paper 000 counts it); its 95 %"
             " interval is clustered by trial (the classifications of one trial share its start and its sensor's zero"
             " error). Each arm draws its own sensor errors (the noise stream is keyed by the arm's label). Radial:"
@@ -248,7 +239,8 @@ class PositionVectorSection(PaperSection):
             " prediction and truth have an angle. Zero error: the half-widths of the offset each tare of the wrist"
             " leaves (uniform per axis).",
         ]
-        return lines
+        title = "Position vector: classifications and the sensor's zero error (paper 000, Table 2)"
+        return ["", Table("position-vector", header, rows, title=title, notes=notes)]
 
     def figures(self, view: RunView, labels: list[str], folder: Path) -> list[Path]:
         points = self.points(view, labels)

@@ -19,6 +19,7 @@ from pih.report.figures import trace_subject
 from pih.report.frames import column, mean_success_time_s, ok_rows
 from pih.report.sections import PaperSection
 from pih.report.stats import wilson_interval
+from pih.report.table import Block, Table
 from pih.report.view import RunView
 from pih.store import trace_name
 
@@ -48,16 +49,15 @@ def square_labels(view: RunView) -> list[str]:
     return [label for label in view.labels() if view.arm(label).strategy in SQUARE_STRATEGIES]
 
 
-def table_3_markdown(view: RunView) -> list[str]:
+TABLE_3_HEADER = ["method", "trials", "success rate [95 % CI]", "paper", "key-corner error (mm)", "paper",
+                  "keyway-corner error (mm)", "mean time (s)", "paper", "key corner identified",
+                  "keyway corner identified"]  # fmt: skip
+
+
+def table_3(view: RunView) -> Table:
     """Table 3: per method, success, the key-corner error and the time, each beside the paper's."""
     reference = view.reference.get("strategies", {})
-    lines = [
-        "### Table 3: square hole finding (paper 000, IV-B)",
-        "",
-        "| method | trials | success rate [95 % CI] | paper | key-corner error (mm) | paper | keyway-corner error (mm)"
-        " | mean time (s) | paper | key corner identified | keyway corner identified |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
-    ]
+    rows = []
     for label in square_labels(view):
         group = ok_rows(view.group(label))
         n, wins = len(group), int(group["success"].sum()) if len(group) else 0
@@ -68,16 +68,23 @@ def table_3_markdown(view: RunView) -> list[str]:
             found, looked = _identified(group, field)
             rates.append(f"{pct(found / looked)} ({found}/{looked})" if looked else "–")
         paper_error = (paper.get("values") or {}).get("corner_error_mm")
-        lines.append(
-            f"| {label} | {n} | {pct(wins / n if n else None)} [{pct(low)}, {pct(high)}] | "
-            f"{pct(paper.get('success_rate'))} | {num(column(group, 'q_corner_error_mm').mean())} | "
-            f"{num(paper_error)} | {num(column(group, 'p_corner_error_mm').mean())} | "
-            f"{num(mean_success_time_s(group))} | {num(paper.get('mean_time_s'))} | {rates[0]} | {rates[1]} |"
-        )
-    return [*lines, "", SUCCESS_DEFINITION, "Times are simulated seconds of the successful trials."]
+        rows.append([
+            label, str(n), f"{pct(wins / n if n else None)} [{pct(low)}, {pct(high)}]", pct(paper.get("success_rate")),
+            num(column(group, "q_corner_error_mm").mean()), num(paper_error),
+            num(column(group, "p_corner_error_mm").mean()), num(mean_success_time_s(group)),
+            num(paper.get("mean_time_s")), rates[0], rates[1],
+        ])  # fmt: skip
+    notes = [SUCCESS_DEFINITION, "Times are simulated seconds of the successful trials."]
+    return Table("huang-table-3", TABLE_3_HEADER, rows, title="Table 3: square hole finding (paper 000, IV-B)",
+                 notes=notes)  # fmt: skip
 
 
-def table_1_markdown(view: RunView) -> list[str]:
+def table_3_markdown(view: RunView) -> list[str]:
+    """Markdown of Table 3 (`table_3`)."""
+    return table_3(view).markdown()
+
+
+def table_1(view: RunView) -> Table | None:
     """Table 1-like: mean key-corner error per light condition for each detector, and what was identified."""
     table = view.reference.get("table", {})
     by_detector: dict[str, pd.DataFrame] = {}
@@ -86,24 +93,32 @@ def table_1_markdown(view: RunView) -> list[str]:
         if "detector" in group and group["detector"].notna().any():
             by_detector.setdefault(str(group["detector"].dropna().iloc[0]), group)
     if not by_detector:
-        return []
+        return None
     lights = sorted({str(v) for g in by_detector.values() for v in g.get("initial_error.light", pd.Series()).dropna()})
-    header = "| light | " + " | ".join(f"{DETECTOR_ROWS.get(d, d)} error (mm) | identified | paper"
-                                     for d in by_detector) + " |"  # fmt: skip
-    lines = ["### Table 1: key-corner error by light condition (paper 000, III-B.1)", "", header,
-             "|---|" + "---|---|---|" * len(by_detector)]  # fmt: skip
+    header = ["light"]
+    for detector in by_detector:
+        header += [f"{DETECTOR_ROWS.get(detector, detector)} error (mm)", "identified", "paper"]
+    rows = []
     for light in [*lights, "all"]:
-        cells = []
+        cells = [light.replace("_", " ")]
         for detector, group in by_detector.items():
-            rows = group if light == "all" else group[group["initial_error.light"] == light]
-            found, looked = _identified(rows)
+            selected = group if light == "all" else group[group["initial_error.light"] == light]
+            found, looked = _identified(selected)
             paper = (table.get(DETECTOR_ROWS.get(detector, detector), {}).get("values") or {}).get(light)
-            cells += [num(column(rows, "q_corner_error_mm").mean()), f"{found}/{looked}", num(paper)]
-        lines.append(f"| {light.replace('_', ' ')} | " + " | ".join(cells) + " |")
+            cells += [num(column(selected, "q_corner_error_mm").mean()), f"{found}/{looked}", num(paper)]
+        rows.append(cells)
     notes = [f"{name}: {row['note']}" for name, row in table.items() if row.get("note")]
     rates = [f"{name} identification rate {pct((row.get('values') or {}).get('identification_rate'))}"
              for name, row in table.items() if (row.get("values") or {}).get("identification_rate")]  # fmt: skip
-    return [*lines, "", "Paper: " + "; ".join(rates + notes) + "." if rates or notes else ""]
+    paper_line = "Paper: " + "; ".join(rates + notes) + "." if rates or notes else ""
+    title = "Table 1: key-corner error by light condition (paper 000, III-B.1)"
+    return Table("huang-table-1", header, rows, title=title, notes=[paper_line])
+
+
+def table_1_markdown(view: RunView) -> list[str]:
+    """Markdown of Table 1 (`table_1`); nothing when no arm records its detector."""
+    table = table_1(view)
+    return [] if table is None else table.markdown()
 
 
 def turn_figure(trace_csv: Path, title: str, target: Path) -> Path | None:
@@ -133,8 +148,9 @@ class SquareStageSection(PaperSection):
 
     name = "keyway_vision"
 
-    def markdown(self, view: RunView, labels: list[str]) -> list[str]:
-        return ["", *table_3_markdown(view), "", *table_1_markdown(view)]
+    def content(self, view: RunView, labels: list[str]) -> list[Block]:
+        light = table_1(view)
+        return ["", table_3(view), "", *([light] if light is not None else [])]
 
     def figures(self, view: RunView, labels: list[str], folder: Path) -> list[Path]:
         figures = []
@@ -158,8 +174,8 @@ class BlindSquareSection(SquareStageSection):
 
     name = "blind_circumferential"
 
-    def markdown(self, view: RunView, labels: list[str]) -> list[str]:
-        return super().markdown(view, labels) if self._reports(view) else []
+    def content(self, view: RunView, labels: list[str]) -> list[Block]:
+        return super().content(view, labels) if self._reports(view) else []
 
     def _reports(self, view: RunView) -> bool:
         return not any(view.arm(label).strategy == "keyway_vision" for label in view.labels())

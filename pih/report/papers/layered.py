@@ -18,12 +18,13 @@ from pih.report.papers.layered_figures import paths_figure, rms_joints_figure
 from pih.report.papers.layered_tables import (
     NONE_MODE,
     arm_mode,
-    power_change_markdown,
+    power_change_blocks,
     split_markdown,
-    table_i_markdown,
-    table_ii_markdown,
+    table_i,
+    table_ii,
 )
 from pih.report.sections import PaperSection
+from pih.report.table import Block
 from pih.report.view import RunView
 from pih.store import label_slug, trace_name
 
@@ -64,18 +65,18 @@ class LayeredSection(PaperSection):
 
     name = "layered_search"
 
-    def markdown(self, view: RunView, labels: list[str]) -> list[str]:
+    def content(self, view: RunView, labels: list[str]) -> list[Block]:
         groups = [(label, view.group(label)) for label in labels]
         reference = view.reference
         strategies = reference.get("strategies", {})
-        lines: list[str] = []
+        lines: list[Block] = []
         if p_arms := arms_in_phase(groups, "p_motion"):
-            lines += ["", *table_i_markdown(p_arms, strategies)]
+            lines += ["", table_i(p_arms, strategies)]
         for uni, bi in uni_bi_pairs(view, groups):
-            lines += ["", *power_change_markdown(uni, bi, reference)]
+            lines += ["", *power_change_blocks(uni, bi, reference)]
         if d_arms := arms_in_phase(groups, "d_mode"):
             radii = {label: success_radius_mm(view, label) for label, _ in d_arms}
-            lines += ["", *table_ii_markdown(d_arms, radii, strategies)]
+            lines += ["", table_ii(d_arms, radii, strategies)]
         for label, group in groups:
             if split := split_markdown(label, group):
                 lines += ["", *split]

@@ -19,6 +19,7 @@ import pandas as pd
 from pih.report.cells import num, pct
 from pih.report.frames import column, mean_success_time_s, ok_rows
 from pih.report.stats import wilson_interval
+from pih.report.table import Block, Table, markdown_lines
 
 NONE_MODE = "none"  # the mode value of a phase an arm does not run
 ARMS = ("task", "assist")  # the robot's two arms, in the row fields' order
@@ -95,15 +96,13 @@ def _footnote_not_ok(groups: list[tuple[str, pd.DataFrame]]) -> list[str]:
     return [f"Left out of every rate and mean (not status ok): {'; '.join(notes)}."] if notes else []
 
 
-def table_i_markdown(groups: list[tuple[str, pd.DataFrame]], reference: Mapping[str, Any]) -> list[str]:
+TABLE_I_HEADER = ["arm", "motion", "success (95 % CI)", "time (s)", "search (s)", "task arm (J/s)",
+                  "assist arm (J/s)", "total (J/s)"]  # fmt: skip
+
+
+def table_i(groups: list[tuple[str, pd.DataFrame]], reference: Mapping[str, Any]) -> Table:
     """Table I: success, time and joint power of each P-phase motion, each beside the paper's figure."""
-    lines = [
-        "### Table I (paper 002): P-phase motion and joint power",
-        "",
-        "| arm | motion | success (95 % CI) | time (s) | search (s) | task arm (J/s) | assist arm (J/s) "
-        "| total (J/s) |",
-        "|---|---|---|---|---|---|---|---|",
-    ]
+    rows = []
     for label, group in groups:
         paper = reference.get(label, {})
         values = paper.get("values") or {}
@@ -114,9 +113,8 @@ def table_i_markdown(groups: list[tuple[str, pd.DataFrame]], reference: Mapping[
         cells = [f"{label} (both phases)" if both else label, arm_mode(group, "p_motion") or "–",
                  rate_cell(group, paper.get("success_rate")), time, _mean_cell(searched, "search_s", None)]  # fmt: skip
         cells += [_mean_cell(ok, POWER_COLUMNS[k], values.get(POWER_COLUMNS[k])) for k in (*ARMS, "total")]
-        lines.append("| " + " | ".join(cells) + " |")
-    lines += [
-        "",
+        rows.append(cells)
+    notes = [
         "Success is over the status-ok trials; time is the mean simulated seconds of the successful ones, from the"
         " start (2 mm above the part) to the end of the push; search is the mean time spent spiralling, over the"
         " trials that searched (a start within the clearance goes straight through, with no search).",
@@ -125,7 +123,13 @@ def table_i_markdown(groups: list[tuple[str, pd.DataFrame]], reference: Mapping[
         POWER_DEFINITION,
         *_footnote_not_ok(groups),
     ]
-    return lines
+    title = "Table I (paper 002): P-phase motion and joint power"
+    return Table("layered-table-i", TABLE_I_HEADER, rows, title=title, notes=notes)
+
+
+def table_i_markdown(groups: list[tuple[str, pd.DataFrame]], reference: Mapping[str, Any]) -> list[str]:
+    """Markdown of Table I (`table_i`)."""
+    return table_i(groups, reference).markdown()
 
 
 def paired_power(uni: pd.DataFrame, bi: pd.DataFrame) -> pd.DataFrame:
@@ -190,39 +194,37 @@ def paper_power_change(uni_paper: Mapping[str, Any], bi_paper: Mapping[str, Any]
     return out
 
 
-def power_change_markdown(uni: tuple[str, pd.DataFrame], bi: tuple[str, pd.DataFrame], reference: Mapping) -> list[str]:
+def power_change_blocks(uni: tuple[str, pd.DataFrame], bi: tuple[str, pd.DataFrame], reference: Mapping) -> list[Block]:
     """The paired relative change in total joint power from the uni to the bi arm, and its split by robot arm."""
     (uni_label, uni_group), (bi_label, bi_group) = uni, bi
     change = power_change(paired_power(uni_group, bi_group))
     strategies = reference.get("strategies", {})
     paper = paper_power_change(strategies.get(uni_label, {}), strategies.get(bi_label, {}), reference.get("table", {}))
-    lines = [f"### Relative change in total joint power (paper 002): {bi_label} against {uni_label}", ""]
+    title = f"Relative change in total joint power (paper 002): {bi_label} against {uni_label}"
     if not change["trials"]:
-        return [*lines, "No trial is status ok with its joint power recorded in both arms."]
+        return [f"### {title}", "", "No trial is status ok with its joint power recorded in both arms."]
 
     def cell(name: str) -> str:
         value, low, high = change[name]
         return f"{signed_pct(value)} [{signed_pct(low)}, {signed_pct(high)}]"
 
-    lines += [
-        "| quantity | simulated (95 % CI) | paper |",
-        "|---|---|---|",
-        f"| total joint power, mean {bi_label} / mean {uni_label} − 1 | {cell('change')} | "
-        f"{signed_pct(paper['change'])} |",
-    ]
-    for arm in ARMS:
-        lines.append(f"| {arm} arm's part of the change | {cell(f'{arm}_part')} | {signed_pct(paper[f'{arm}_part'])} |")
-    for arm in ARMS:
-        lines.append(f"| {arm} arm's own change | {cell(f'{arm}_own')} | {signed_pct(paper[f'{arm}_own'])} |")
-    lines += [
-        "",
+    rows = [[f"total joint power, mean {bi_label} / mean {uni_label} − 1", cell("change"), signed_pct(paper["change"])]]
+    rows += [[f"{arm} arm's part of the change", cell(f"{arm}_part"), signed_pct(paper[f"{arm}_part"])] for arm in ARMS]
+    rows += [[f"{arm} arm's own change", cell(f"{arm}_own"), signed_pct(paper[f"{arm}_own"])] for arm in ARMS]
+    notes = [
         f"Over the {change['trials']} trials status ok in both arms (the same trial index is the same start). A robot",
         f"arm's part is (mean {bi_label} − mean {uni_label} of that arm) / mean {uni_label} total, so the parts add up",
         "to the change. Intervals: 95 % percentile bootstrap over trials, trial indices resampled jointly for both",
         f"campaign arms ({change['resamples']:,} resamples, numpy default_rng(seed {change['seed']})). The paper's",
         "parts are computed from its Table I figures.",
     ]
-    return lines
+    header = ["quantity", "simulated (95 % CI)", "paper"]
+    return [Table(f"layered-power-change {bi_label} {uni_label}", header, rows, title=title, notes=notes)]
+
+
+def power_change_markdown(uni: tuple[str, pd.DataFrame], bi: tuple[str, pd.DataFrame], reference: Mapping) -> list[str]:
+    """Markdown of the paired change in joint power (`power_change_blocks`)."""
+    return markdown_lines(power_change_blocks(uni, bi, reference))
 
 
 def failure_kind(row: Mapping[str, Any], success_radius_mm: float | None) -> str | None:
@@ -269,21 +271,20 @@ def failure_counts(group: pd.DataFrame, success_radius_mm: float | None) -> dict
     return counts
 
 
-def table_ii_markdown(
+def table_ii(
     groups: list[tuple[str, pd.DataFrame]], radii_mm: Mapping[str, float | None], reference: Mapping[str, Any]
-) -> list[str]:
+) -> Table:
     """Table II: success of each D-phase mode beside the paper's, and its failures grouped by what went wrong."""
     header = ["arm", "mode", "success (95 % CI)", "time (s)", *FAILURE_KINDS, "invalid", "error"]
-    lines = ["### Table II (paper 002): D-phase mode", "", "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    rows = []
     for label, group in groups:
         paper = reference.get(label, {})
         counts = failure_counts(group, radii_mm.get(label))
         cells = [label, arm_mode(group, "d_mode") or "–", rate_cell(group, paper.get("success_rate")),
                  beside(mean_success_time_s(group), paper.get("mean_time_s"))]  # fmt: skip
-        lines.append("| " + " | ".join(cells + [str(counts[k]) for k in (*FAILURE_KINDS, "invalid", "error")]) + " |")
+        rows.append(cells + [str(counts[k]) for k in (*FAILURE_KINDS, "invalid", "error")])
     radii = ", ".join(f"{label} {r:.3g} mm" for label, _ in groups if (r := radii_mm.get(label)) is not None)
-    lines += [
-        "",
+    notes = [
         "Success is over the status-ok trials; time is the mean simulated seconds of the successful ones. A failure",
         "is classed by its last detection: farther from the searched hole's axis than the success radius (radial",
         "clearance + polygon error" + (f": {radii}" if radii else ", not recorded for this run") + ") is a false",
@@ -292,7 +293,14 @@ def table_ii_markdown(
         "budget, anything else no detection; other: a detection whose offset was not recorded. Invalid and error",
         "rows are not failures of the strategy and are counted apart.",
     ]
-    return lines
+    return Table("layered-table-ii", header, rows, title="Table II (paper 002): D-phase mode", notes=notes)
+
+
+def table_ii_markdown(
+    groups: list[tuple[str, pd.DataFrame]], radii_mm: Mapping[str, float | None], reference: Mapping[str, Any]
+) -> list[str]:
+    """Markdown of Table II (`table_ii`)."""
+    return table_ii(groups, radii_mm, reference).markdown()
 
 
 def split_summary(group: pd.DataFrame) -> dict[str, tuple[float, float, float, int]]:

@@ -1,0 +1,39 @@
+# yaml-language-server: $schema=../../docs/campaign.schema.json
+# CI regression: the flexible-joint gripper (paper 001): CaR, and the contact estimate it starts from.
+name: regression_car
+description: CaR on the 16 mm peg (error at the top, ±4 mm, tilt within 5°) and the contact estimate, 20 starts.
+seed: 104
+trials: 20                       # about 50 s on 2 cores (0.1 ms steps)
+scenario: car_16mm
+initial_error:
+  position: {kind: uniform_square, half_width_mm: 4.0}   # paper 001, III-C
+  position_at: top               # paper 001, III-D
+  orientation: {kind: cone, max_deg: 5.0}
+limits:
+  time_budget_s: 40.0            # as campaigns/car_vertical.yaml
+  max_force_n: 50.0
+  max_moment_nm: 5.0
+strategies:
+  - car
+  - {name: contact_estimate, label: estimate}
+
+# Written by `pih check --bless`; bless again after a deliberate change rather than editing the bands.
+expect:
+  blessed:
+    run: /tmp/regrun/ref_car
+    date: '2026-12-15T05:16:43+00:00'
+    trials: 20
+    seed: 104
+    campaign_hash: c122951159eda82aa204f3753aaeef8c51788b51fad32d4c3950ed48593af22d
+    code: {version: 0.1.0, commit: db0b87d95d6c4b2cbcfedc6ddc73df7d8ee34df1, dirty: true, source_sha256: dcbba7e50903df9c35f8561ae811b446e9c282010de8fbe40ee79b975af3ec57}
+    versions: {mujoco: 4.0.1, numpy: 2.4.6}
+    rows: regression_car.reference.jsonl
+    confidence: 0.99
+  arms:
+    CaR:
+      success_rate: [0.0, 0.65]
+      mean_time_s: [0.0, 12.958]
+      invalid_max: 4
+      errors_max: 0
+    estimate: {invalid_max: 4, errors_max: 0}
+  comparisons: []

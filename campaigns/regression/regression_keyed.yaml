@@ -1,0 +1,44 @@
+# yaml-language-server: $schema=../../docs/campaign.schema.json
+# CI regression: the keyed peg's circular stage (paper 000, IV-A): position vector against the spiral.
+# First: pih train configs/training/regression.yaml   (a small classifier; .ci/run trains it)
+name: regression_keyed
+description: Position vector (small GA-tuned SVM) and the Archimedes spiral on the 60 mm keyed peg, 20 starts.
+seed: 102
+trials: 20                       # about 25 s on 2 cores
+scenario: keyed_60mm
+initial_error:
+  position: {kind: uniform_disc, radius_mm: 0.6}   # paper 000, III-A.2
+limits:
+  time_budget_s: 30.0            # as campaigns/huang_circular.yaml
+strategies:
+  - from: pv_ga_svm
+    params: {classifier: regression/ga_svm.joblib}
+  - spiral_60mm
+
+# Written by `pih check --bless`; bless again after a deliberate change rather than editing the bands.
+expect:
+  blessed:
+    run: /tmp/regrun/ref_keyed
+    date: '2026-12-15T05:15:16+00:00'
+    trials: 20
+    seed: 102
+    campaign_hash: 2907c9f2b2ca01fbe11ca3169d5eccc8ba48825b738fc5f0936b7d6a3b1bf1da
+    code: {version: 0.1.0, commit: db0b87d95d6c4b2cbcfedc6ddc73df7d8ee34df1, dirty: true, source_sha256: dbcab9cfc15c10d82b94c8b80ee30749510be9680fdc1455b44c65d0f1c2f90a}
+    versions: {mujoco: 4.0.1, numpy: 2.4.6}
+    rows: regression_keyed.reference.jsonl
+    confidence: 0.99
+  arms:
+    Position vector (GA-SVM):
+      success_rate: [0.75, 1.0]
+      mean_time_s: [0.9191, 1.4346]
+      accuracy_min: 0.7179
+      invalid_max: 4
+      errors_max: 0
+    Archimedes spiral:
+      success_rate: [0.75, 1.0]
+      mean_time_s: [2.1101, 5.7591]
+      invalid_max: 4
+      errors_max: 0
+  comparisons:
+  - {name: position vector faster than the spiral, metric: time_s, a: Position vector (GA-SVM), relation: <, b: Archimedes
+      spiral}

@@ -1,0 +1,48 @@
+# yaml-language-server: $schema=../../docs/campaign.schema.json
+# CI regression: the dual-arm layered peg-in-hole (paper 002): uni- against bi-spiral P-phase.
+name: regression_layered
+description: Uni- and bi-spiral P-phase of the 200 mm layered peg, 8 starts uniform 0-5 mm from the ring's axis.
+seed: 105
+trials: 8                        # two torque-controlled arms at 1 kHz: about 20 s on 2 cores
+scenario:
+  from: layered_coil
+  geometry: {stage: p_phase}
+initial_error:
+  position: {kind: uniform_distance, max_mm: 5.0}   # paper 002, V-C
+limits:
+  time_budget_s: 30.0            # as campaigns/layered_p_phase.yaml
+  max_force_n: 100.0
+  max_moment_nm: 30.0
+strategies:
+  - from: layered
+    label: uni
+    params: {p_motion: uni, d_mode: none}
+  - from: layered
+    label: bi
+    params: {p_motion: bi, d_mode: none}
+
+# Written by `pih check --bless`; bless again after a deliberate change rather than editing the bands.
+expect:
+  blessed:
+    run: /tmp/regrun/ref_layered
+    date: '2026-12-15T05:16:55+00:00'
+    trials: 8
+    seed: 105
+    campaign_hash: 0ec606b7988e7f622acb5234c460f0c7ccf0a71e35346a5c1f55cf5e306bcdd1
+    code: {version: 0.1.0, commit: db0b87d95d6c4b2cbcfedc6ddc73df7d8ee34df1, dirty: true, source_sha256: 2c88212751ce64f61d51453330ed98972c28fe696cb9c4c4aeb70978d193cfff}
+    versions: {mujoco: 4.0.1, numpy: 2.4.6}
+    rows: regression_layered.reference.jsonl
+    confidence: 0.99
+  arms:
+    uni:
+      success_rate: [0.5, 1.0]
+      mean_time_s: [3.7029, 6.7078]
+      invalid_max: 4
+      errors_max: 0
+    bi:
+      success_rate: [0.5, 1.0]
+      mean_time_s: [3.6413, 6.7505]
+      invalid_max: 4
+      errors_max: 0
+  comparisons:
+  - {name: bi-spiral uses less joint power, metric: joint_power_total_w, a: bi, relation: <, b: uni}

@@ -1,0 +1,110 @@
+"""A campaign's `expect:` block: what `pih check` holds a run to.
+
+Per arm, bands a rerun should fall in (written by `pih check --bless RUN_DIR` from a reference run, so they
+come from statistics, not from taste); between arms, the paper's headline claims as paired comparisons on
+the same starts, each decided by a test at a stated α. `blessed` records where the bands came from, and the
+reference rows that exact mode compares with when code, seed and libraries are the reference's own.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import AfterValidator, Field, NonNegativeInt, PositiveInt, model_validator
+
+from pih.config.base import AsTuple, Strict
+
+Probability = Annotated[float, Field(ge=0, le=1)]
+
+
+def _ordered(band: tuple[float, float]) -> tuple[float, float]:
+    if band[0] > band[1]:
+        raise ValueError(f"band [{band[0]}, {band[1]}]: low is above high")
+    return band
+
+
+Band = Annotated[tuple[float, float], AsTuple, AfterValidator(_ordered)]
+"""A closed interval [low, high] a figure must fall in (a two-element list in YAML)."""
+
+
+def in_band(band: tuple[float, float], value: float) -> bool:
+    return band[0] <= value <= band[1]
+
+
+class ArmExpectation(Strict):
+    """Bands for one arm: success rate and mean time of successful trials (two-sided), classification
+    accuracy (a floor), invalid and error rows (ceilings). A figure left out is not checked."""
+
+    success_rate: Band | None = None
+    mean_time_s: Band | None = None
+    accuracy_min: Probability | None = None
+    invalid_max: NonNegativeInt | None = None
+    errors_max: NonNegativeInt | None = None
+
+
+Relation = Literal["<", "<=", ">", ">="]
+
+
+class Comparison(Strict):
+    """A claim about two arms on the same starts: `metric(a) relation factor × metric(b)`.
+
+    `metric: success` is decided by McNemar's exact test on the trials where one arm succeeded and the other
+    did not; any other metric (`time_s`, or a numeric row field such as a joint power) by a one-sided paired
+    t-test on the trials both arms finished with a value (for `time_s`: both succeeded). A strict claim
+    (`<`, `>`) passes when the test shows it at level `alpha`; a weak one (`<=`, `>=`) fails only when the
+    test shows the opposite at that level.
+    """
+
+    name: Annotated[str, Field(min_length=1)]
+    metric: Annotated[str, Field(min_length=1)]
+    a: Annotated[str, Field(min_length=1)]
+    relation: Relation
+    b: Annotated[str, Field(min_length=1)]
+    factor: Annotated[float, Field(gt=0)] = 1.0
+    alpha: Annotated[float, Field(gt=0, lt=1)] = 0.05
+
+    @model_validator(mode="after")
+    def _factor_for_rates(self) -> Comparison:
+        if self.metric == "success" and self.factor != 1.0:
+            raise ValueError("metric 'success' compares the arms' outcomes trial by trial; factor must be 1")
+        if self.a == self.b:
+            raise ValueError(f"a and b are the same arm ({self.a!r}); a comparison needs two arms")
+        return self
+
+    def claim(self) -> str:
+        scale = "" if self.factor == 1.0 else f"{self.factor:g} × "
+        return f"{self.metric}({self.a}) {self.relation} {scale}{self.metric}({self.b})"
+
+
+class Blessed(Strict):
+    """Where the bands came from: the reference run, its code and libraries, and its rows' file (beside the
+    campaign), which exact mode compares a run with."""
+
+    run: str
+    date: str
+    trials: PositiveInt
+    seed: NonNegativeInt
+    campaign_hash: str
+    code: dict[str, Any]
+    versions: dict[str, str | None] = {}
+    models: dict[str, str] = {}  # SHA-256 of each model file, named relative to the models folder
+    rows: str
+    confidence: Annotated[float, Field(gt=0, lt=1)] = 0.99
+
+
+class ExpectSpec(Strict):
+    """What `pih check` holds a run of this campaign to."""
+
+    blessed: Blessed | None = None
+    arms: dict[str, ArmExpectation] = {}
+    comparisons: list[Comparison] = []
+
+    def labels(self) -> list[str]:
+        """Every arm label the block names."""
+        return [*self.arms, *(x for c in self.comparisons for x in (c.a, c.b))]
+
+    def count(self) -> int:
+        """How many checks the block holds (exact mode adds one)."""
+        fields = ("success_rate", "mean_time_s", "accuracy_min", "invalid_max", "errors_max")
+        per_arm = sum(getattr(e, f) is not None for e in self.arms.values() for f in fields)
+        return per_arm + len(self.comparisons)
