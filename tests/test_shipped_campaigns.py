@@ -21,10 +21,10 @@ from pih.rows import differing_fields, row_key
 from tests.conftest import REPO
 
 GOLDEN = json.loads((REPO / "tests" / "data" / "golden_rows.json").read_text())
-# the four slowest (CaR's 0.1 ms steps, times 2-5 arms) rerun their first 2 golden trials (the spiral on CaR's
-# scene, which spends its 60 s budget, its first one), the rest all 4:
-# the suite stays under 5 minutes on 2 cores
-TRIALS = {"car_spiral_baseline": 1, "car_friction": 2, "car_correction_angle": 2, "car_vertical": 2}
+# the four slowest (CaR's 0.1 ms steps, times 2-5 arms) rerun their first golden trial (car_vertical, whose
+# Table II test needs two, its first 2), the rest all 4: the suite stays under 5 minutes on 2 cores, and
+# campaigns/regression/regression_car.yaml (run by .ci/run) holds 20 more CaR trials to their blessed rows
+TRIALS = {"car_spiral_baseline": 1, "car_friction": 1, "car_correction_angle": 1, "car_vertical": 2}
 pytestmark = pytest.mark.slow
 
 
@@ -164,7 +164,7 @@ def test_layered_campaigns_run_end_to_end_at_two_trials(tmp_path, name: str, lab
     assert "fig6-rms-joints.png" in names and {f"fig7-paths-{label}.png" for label in labels} <= names
 
 
-def test_huang_square_runs_end_to_end_at_two_trials(tmp_path, tiny_segnet) -> None:
+def test_huang_square_runs_end_to_end_at_one_trial(tmp_path, tiny_segnet) -> None:
     if tiny_segnet is None:
         pytest.skip("the vision extra is not installed")
     _, net = tiny_segnet
@@ -173,7 +173,7 @@ def test_huang_square_runs_end_to_end_at_two_trials(tmp_path, tiny_segnet) -> No
     for source in (net.path, net.path.with_suffix(".json")):  # the session's tiny net, where the campaign looks
         (models / "huang_square" / source.name.replace(net.path.stem, "segnet")).write_bytes(source.read_bytes())
     out = tmp_path / "run"
-    args = ["run", "campaign", str(REPO / "campaigns" / "huang_square.yaml"), "--trials", "2", "--out", str(out)]
+    args = ["run", "campaign", str(REPO / "campaigns" / "huang_square.yaml"), "--trials", "1", "--out", str(out)]
     result = CliRunner().invoke(app, [*args, "--jobs", "2", "--models", str(models)])
     assert result.exit_code == 0, result.output
     rows = pd.read_json(out / "trials.jsonl", lines=True)

@@ -21,12 +21,13 @@ strategies:
 expect:
   blessed:
     run: /tmp/regrun/ref_car
-    date: '2026-12-15T05:16:43+00:00'
+    date: '2026-12-15T05:53:05+00:00'
     trials: 20
     seed: 104
     campaign_hash: c122951159eda82aa204f3753aaeef8c51788b51fad32d4c3950ed48593af22d
-    code: {version: 0.1.0, commit: db0b87d95d6c4b2cbcfedc6ddc73df7d8ee34df1, dirty: true, source_sha256: dcbba7e50903df9c35f8561ae811b446e9c282010de8fbe40ee79b975af3ec57}
+    code: {version: 0.1.0, commit: 145623acd7fc4eddcf92d225668e9587eb2a5a03, dirty: true, source_sha256: 034a7f6ec85ce3a255851424143e12df89d79dfd7fdae731b92a952ba93c9ef5}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
+    models: {}
     rows: regression_car.reference.jsonl
     confidence: 0.99
   arms:

@@ -20,12 +20,13 @@ strategies:
 expect:
   blessed:
     run: /tmp/regrun/ref_round
-    date: '2026-12-15T05:14:55+00:00'
+    date: '2026-12-15T05:51:53+00:00'
     trials: 30
     seed: 101
     campaign_hash: e695c7fda4d019b4dd22e77e5553e7759b4cd565d1b125257e9cbf09e2fda7ac
-    code: {version: 0.1.0, commit: db0b87d95d6c4b2cbcfedc6ddc73df7d8ee34df1, dirty: true, source_sha256: dbcab9cfc15c10d82b94c8b80ee30749510be9680fdc1455b44c65d0f1c2f90a}
+    code: {version: 0.1.0, commit: 145623acd7fc4eddcf92d225668e9587eb2a5a03, dirty: true, source_sha256: 034a7f6ec85ce3a255851424143e12df89d79dfd7fdae731b92a952ba93c9ef5}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
+    models: {}
     rows: regression_round.reference.jsonl
     confidence: 0.99
   arms:

@@ -101,6 +101,15 @@ def check(
                                              configs=configs, models=models)  # fmt: skip
         found, mode = judge(item, run_dir)
         print_results(item.spec.name, mode, found)
+        blessed = item.spec.expect.blessed if item.spec.expect else None
+        reference = Path(blessed.run) if blessed else None
+        if (
+            reference
+            and reference.is_dir()
+            and reference.resolve() != run_dir.path.resolve()
+            and not all(r.passed for r in found)
+        ):
+            stdout.print(f"  what changed, trial by trial: pih compare {reference} {run_dir.path}")
         results += found
         run_dirs.append(run_dir.path)
     if junit is not None:
@@ -139,12 +148,24 @@ def resolve_targets(
         names = [s.name for s in specs]
         if len(set(names)) != len(names):
             raise InputError(f"{target}: two campaigns share a name ({', '.join(sorted(names))})")
-        return [
+        targets = [
             Target(p, s, None, out / s.name if out else None, configs, models)
             for p, s in zip(files, specs, strict=True)
         ]
+        for item in targets:
+            refuse_used(item.out)
+        return targets
     path = find_campaign(target, configs=configs)
+    refuse_used(out)
     return [Target(path, load_expecting(path, configs=configs, models=models), None, out, configs, models)]
+
+
+def refuse_used(out: Path | None) -> None:
+    """A run directory to be written must be new: refused before any campaign runs."""
+    from pih.errors import InputError
+
+    if out is not None and out.exists() and any(out.iterdir()):
+        raise InputError(f"{out}: already holds files; check that run with pih check {out}, or give another --out")
 
 
 def load_expecting(path: Path, *, configs: Path | None, models: Path | None) -> CampaignSpec:
@@ -157,6 +178,11 @@ def load_expecting(path: Path, *, configs: Path | None, models: Path | None) -> 
         raise InputError(
             f"{path}: no expect: block to check against; run the campaign and bless it: "
             f"pih run campaign {path} --out RUN_DIR, then pih check --bless RUN_DIR"
+        )
+    if spec.expect.blessed is not None and not (path.parent / spec.expect.blessed.rows).is_file():
+        raise InputError(
+            f"{path}: expect.blessed.rows names {spec.expect.blessed.rows!r}, which is not beside it; "
+            "bless the campaign again"
         )
     return spec
 

@@ -119,3 +119,18 @@ def test_compare_lists_the_flipped_trial(blessed, tmp_path: Path) -> None:
     assert f"pih run trial {after} --trial 1 --strategy 'coarse'" in result.stdout
     csv = runner.invoke(app, ["compare", str(run), str(after), "--csv"])
     assert csv.stdout.splitlines()[0].startswith("strategy,paired_trials,")
+
+
+def test_a_folder_runs_every_campaign_and_checks_it(blessed, tmp_path: Path) -> None:
+    campaign, _ = blessed
+    folder = tmp_path / "regression"
+    folder.mkdir()
+    for name in (campaign.name, "small_check.reference.jsonl"):
+        shutil.copy(campaign.with_name(name), folder)
+    result = runner.invoke(app, ["check", str(folder), "--out", str(tmp_path / "runs"), "--jobs", "1",
+                                 "--junit", str(tmp_path / "junit" / "check.xml")])  # fmt: skip
+    assert result.exit_code == 0, result.output
+    assert "small_check: exact (code, seed and libraries as blessed)" in result.stdout
+    assert "0 changed" in result.stdout
+    assert result.stdout.strip().splitlines()[-1] == str(tmp_path / "runs" / "small_check")
+    assert ET.parse(tmp_path / "junit" / "check.xml").getroot().get("failures") == "0"
