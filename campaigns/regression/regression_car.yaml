@@ -21,11 +21,11 @@ strategies:
 expect:
   blessed:
     run: /tmp/regrun/ref_car
-    date: '2026-12-15T05:53:05+00:00'
+    date: '2026-12-15T06:10:45+00:00'
     trials: 20
     seed: 104
     campaign_hash: c122951159eda82aa204f3753aaeef8c51788b51fad32d4c3950ed48593af22d
-    code: {version: 0.1.0, commit: 145623acd7fc4eddcf92d225668e9587eb2a5a03, dirty: true, source_sha256: 034a7f6ec85ce3a255851424143e12df89d79dfd7fdae731b92a952ba93c9ef5}
+    code: {version: 0.1.0, commit: 573a0c1d31d79f2ade05b2a050386d9e00dcf953, dirty: true, source_sha256: 640bbda66ac8162c4c5de47cb14a30ef02e8c97b431e8e250b748f67105f4bbb}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_car.reference.jsonl
@@ -37,4 +37,10 @@ expect:
       invalid_max: 4
       errors_max: 0
     estimate: {invalid_max: 4, errors_max: 0}
-  comparisons: []
+  comparisons:
+  - name: 'Table II: CaR succeeds as often from tops within 2 mm as from the rest'
+    metric: success
+    a: CaR
+    relation: '>='
+    b: CaR
+    within: {field: initial_error.top_distance_mm, max: 2.0}

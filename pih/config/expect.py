@@ -45,14 +45,37 @@ class ArmExpectation(Strict):
 Relation = Literal["<", "<=", ">", ">="]
 
 
+class Within(Strict):
+    """The trials whose row field (dotted for a nested one: `initial_error.distance_mm`) lies in [min, max]."""
+
+    field: Annotated[str, Field(min_length=1)]
+    min: float | None = None
+    max: float | None = None
+
+    @model_validator(mode="after")
+    def _bounded(self) -> Within:
+        if self.min is None and self.max is None:
+            raise ValueError("within needs min, max or both")
+        if self.min is not None and self.max is not None and self.min > self.max:
+            raise ValueError(f"within: min {self.min} is above max {self.max}")
+        return self
+
+    def __str__(self) -> str:
+        low = "" if self.min is None else f"{self.min:g} ≤ "
+        high = "" if self.max is None else f" ≤ {self.max:g}"
+        return f"{low}{self.field}{high}"
+
+
 class Comparison(Strict):
     """A claim about two arms on the same starts: `metric(a) relation factor × metric(b)`.
 
     `metric: success` is decided by McNemar's exact test on the trials where one arm succeeded and the other
     did not; any other metric (`time_s`, or a numeric row field such as a joint power) by a one-sided paired
-    t-test on the trials both arms finished with a value (for `time_s`: both succeeded). A strict claim
-    (`<`, `>`) passes when the test shows it at level `alpha`; a weak one (`<=`, `>=`) fails only when the
-    test shows the opposite at that level.
+    t-test on the trials both arms finished with a value (for `time_s`: both succeeded). `within` keeps only
+    the trials it selects. A claim about one arm's trials inside `within` against its others (`a` = `b`:
+    "success within 2 mm ≥ success overall") has no pairs: it is decided by Fisher's exact test, or Welch's
+    t-test for a numeric metric. A strict claim (`<`, `>`) passes when the test shows it at level `alpha`; a
+    weak one (`<=`, `>=`) fails only when the test shows the opposite at that level.
     """
 
     name: Annotated[str, Field(min_length=1)]
@@ -62,18 +85,29 @@ class Comparison(Strict):
     b: Annotated[str, Field(min_length=1)]
     factor: Annotated[float, Field(gt=0)] = 1.0
     alpha: Annotated[float, Field(gt=0, lt=1)] = 0.05
+    within: Within | None = None
 
     @model_validator(mode="after")
     def _factor_for_rates(self) -> Comparison:
         if self.metric == "success" and self.factor != 1.0:
-            raise ValueError("metric 'success' compares the arms' outcomes trial by trial; factor must be 1")
-        if self.a == self.b:
-            raise ValueError(f"a and b are the same arm ({self.a!r}); a comparison needs two arms")
+            raise ValueError("metric 'success' compares outcomes trial by trial; factor must be 1")
+        if self.a == self.b and self.within is None:
+            raise ValueError(
+                f"a and b are the same arm ({self.a!r}): give `within` to compare the trials it selects with the rest"
+            )
         return self
+
+    @property
+    def one_arm(self) -> bool:
+        """Whether the claim sets one arm's trials inside `within` against its trials outside it."""
+        return self.a == self.b
 
     def claim(self) -> str:
         scale = "" if self.factor == 1.0 else f"{self.factor:g} × "
-        return f"{self.metric}({self.a}) {self.relation} {scale}{self.metric}({self.b})"
+        if self.one_arm:
+            return f"{self.metric}({self.a}, {self.within}) {self.relation} {scale}{self.metric}({self.b}, the rest)"
+        where = f" on trials with {self.within}" if self.within else ""
+        return f"{self.metric}({self.a}) {self.relation} {scale}{self.metric}({self.b}){where}"
 
 
 class Blessed(Strict):

@@ -21,6 +21,7 @@ from pih.config.expect import Blessed, Comparison, ExpectSpec, in_band
 from pih.report.cells import pct
 from pih.report.frames import column, ok_rows
 from pih.report.paired import mcnemar_exact, paired_t_p
+from pih.report.stats import fisher_p, welch_p
 from pih.report.summary import summarise
 from pih.report.view import RunView
 from pih.rows import Row, differing_fields, row_key
@@ -79,11 +80,36 @@ def check_run(view: RunView, expect: ExpectSpec) -> list[CheckResult]:
 
 
 def paired_values(view: RunView, comparison: Comparison) -> tuple[pd.Series, pd.Series]:
-    """The comparison's metric for arms a and b on the trials both ran with status ok, indexed by trial;
-    for `time_s` only trials both succeeded, for another numeric field only trials where both hold a value."""
+    """The comparison's metric for arms a and b on the trials both ran with status ok (and `within` selects),
+    indexed by trial; for `time_s` only trials both succeeded, for another field only where both hold a value."""
     a, b = (ok_rows(view.group(label)).set_index("trial") for label in (comparison.a, comparison.b))
     trials = a.index.intersection(b.index)
-    a, b = a.loc[trials], b.loc[trials]
+    if comparison.within is not None:
+        trials = trials[_inside(a.loc[trials], comparison)]
+    return _metric(a.loc[trials], b.loc[trials], comparison)
+
+
+def subset_values(view: RunView, comparison: Comparison) -> tuple[pd.Series, pd.Series]:
+    """One arm's metric on its status-ok trials inside `within`, and on its others (a trial the field does not
+    describe is in neither)."""
+    rows = ok_rows(view.group(comparison.a)).set_index("trial")
+    described = column(rows, comparison.within.field).notna().to_numpy()
+    inside = _inside(rows, comparison)
+    return _values(rows[inside], comparison), _values(rows[described & ~inside], comparison)
+
+
+def _inside(rows: pd.DataFrame, comparison: Comparison) -> np.ndarray:
+    within = comparison.within
+    values = column(rows, within.field)
+    keep = values.notna()
+    if within.min is not None:
+        keep &= values >= within.min
+    if within.max is not None:
+        keep &= values <= within.max
+    return keep.to_numpy()
+
+
+def _metric(a: pd.DataFrame, b: pd.DataFrame, comparison: Comparison) -> tuple[pd.Series, pd.Series]:
     if comparison.metric == "success":
         return a["success"].astype(bool), b["success"].astype(bool)
     va, vb = column(a, comparison.metric), column(b, comparison.metric)
@@ -93,6 +119,15 @@ def paired_values(view: RunView, comparison: Comparison) -> tuple[pd.Series, pd.
     return va[keep], vb[keep]
 
 
+def _values(rows: pd.DataFrame, comparison: Comparison) -> pd.Series:
+    if comparison.metric == "success":
+        return rows["success"].astype(bool)
+    values = column(rows, comparison.metric)
+    if comparison.metric == "time_s":
+        values = values[rows["success"].astype(bool)]
+    return values.dropna()
+
+
 _STRICT = {"<": "less", ">": "greater"}
 _WEAK_OPPOSITE = {"<=": "greater", ">=": "less"}
 
@@ -100,22 +135,14 @@ _WEAK_OPPOSITE = {"<=": "greater", ">=": "less"}
 def judge_comparison(view: RunView, comparison: Comparison, campaign: str) -> CheckResult:
     """A strict claim passes when its one-sided test shows it at α; a weak one fails only when the test
     shows the opposite at α."""
-    a, b = paired_values(view, comparison)
     alternative = _STRICT.get(comparison.relation) or _WEAK_OPPOSITE[comparison.relation]
     strict = comparison.relation in _STRICT
-    if comparison.metric == "success":
-        test = mcnemar_exact(a.to_numpy(), b.to_numpy(), alternative=alternative)
-        p = test.p_value
-        value = (f"{int(a.sum())}/{len(a)} vs {int(b.sum())}/{len(b)} on the same trials; "
-                 f"{test.only_a} won only by a, {test.only_b} only by b; McNemar exact p = {p:.3g}")  # fmt: skip
+    if comparison.one_arm:
+        p, value, pairs = _subset_test(view, comparison, alternative)
     else:
-        differences = a.to_numpy() - comparison.factor * b.to_numpy()
-        p = paired_t_p(differences, alternative=alternative)
-        scale = "" if comparison.factor == 1 else f" (× {comparison.factor:g} = {comparison.factor * b.mean():.4g})"
-        value = (f"mean {a.mean():.4g} vs {b.mean():.4g}{scale} over {len(a)} paired trials; "
-                 f"paired t p = {p:.3g}")  # fmt: skip
+        p, value, pairs = _paired_test(view, comparison, alternative)
     if math.isnan(p):
-        passed, detail = False, f"{len(a)} paired trials: too few to test"
+        passed, detail = False, f"{pairs}: too few to test"
     elif strict:
         passed, detail = p < comparison.alpha, "" if p < comparison.alpha else "the test does not show the claim"
     else:
@@ -123,6 +150,32 @@ def judge_comparison(view: RunView, comparison: Comparison, campaign: str) -> Ch
     rule = "shown" if strict else "not contradicted"
     return CheckResult(campaign, comparison.name, value, f"{comparison.claim()} {rule} at α = {comparison.alpha:g}",
                        passed, detail)  # fmt: skip
+
+
+def _paired_test(view: RunView, comparison: Comparison, alternative: str) -> tuple[float, str, str]:
+    a, b = paired_values(view, comparison)
+    if comparison.metric == "success":
+        test = mcnemar_exact(a.to_numpy(), b.to_numpy(), alternative=alternative)
+        value = (f"{int(a.sum())}/{len(a)} vs {int(b.sum())}/{len(b)} on the same trials; {test.only_a} won only "
+                 f"by a, {test.only_b} only by b; McNemar exact p = {test.p_value:.3g}")  # fmt: skip
+        return test.p_value, value, f"{len(a)} paired trials"
+    p = paired_t_p(a.to_numpy() - comparison.factor * b.to_numpy(), alternative=alternative)
+    scale = "" if comparison.factor == 1 else f" (× {comparison.factor:g} = {comparison.factor * b.mean():.4g})"
+    value = f"mean {a.mean():.4g} vs {b.mean():.4g}{scale} over {len(a)} paired trials; paired t p = {p:.3g}"
+    return p, value, f"{len(a)} paired trials"
+
+
+def _subset_test(view: RunView, comparison: Comparison, alternative: str) -> tuple[float, str, str]:
+    inside, outside = subset_values(view, comparison)
+    groups = f"{len(inside)} trials inside, {len(outside)} outside"
+    if comparison.metric == "success":
+        p = fisher_p(int(inside.sum()), len(inside), int(outside.sum()), len(outside), alternative=alternative)
+        value = (f"{int(inside.sum())}/{len(inside)} inside vs {int(outside.sum())}/{len(outside)} outside; "
+                 f"Fisher exact p = {p:.3g}")  # fmt: skip
+        return p, value, groups
+    p = welch_p(inside.to_numpy(), comparison.factor * outside.to_numpy(), alternative=alternative)
+    value = f"mean {inside.mean():.4g} inside vs {outside.mean():.4g} outside; Welch t p = {p:.3g}"
+    return p, value, groups
 
 
 def portable_campaign(campaign: dict[str, Any], models: str | None) -> dict[str, Any]:

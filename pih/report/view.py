@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 MM = 1e-3
@@ -65,8 +66,12 @@ def arms_of(manifest: dict[str, Any]) -> list[ArmInfo]:
 
 
 def rows_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
-    """Trial rows as a frame sorted by trial then strategy (nested fields flattened with '.')."""
+    """Trial rows as a frame sorted by trial then strategy (nested fields flattened with '.'); where the error was
+    drawn at the peg's top, its distance from the hole axis beside (`initial_error.top_distance_mm`)."""
     frame = pd.json_normalize(rows) if rows else pd.DataFrame(columns=["trial", "strategy", "status", "success"])
+    if {"initial_error.top_x_mm", "initial_error.top_y_mm"} <= set(frame.columns):
+        top = frame[["initial_error.top_x_mm", "initial_error.top_y_mm"]].astype(float)
+        frame["initial_error.top_distance_mm"] = np.hypot(top.iloc[:, 0], top.iloc[:, 1])
     return frame.sort_values(["trial", "strategy"], kind="stable").reset_index(drop=True)
 
 

@@ -4,9 +4,17 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
+import pytest
+
 from pih.config.expect import Blessed, ExpectSpec, in_band
 from pih.report.bless import blessed_expect
-from pih.report.expectations import check_run, exact_mode_blocker, exact_result, portable_campaign_hash
+from pih.report.expectations import (
+    check_run,
+    exact_mode_blocker,
+    exact_result,
+    judge_comparison,
+    portable_campaign_hash,
+)
 from pih.report.junit import junit_xml
 from pih.report.view import RunView
 
@@ -115,3 +123,30 @@ def test_junit_xml_has_one_case_per_expectation_and_the_failures() -> None:
     failed = [c.get("name") for c in cases if c.find("failure") is not None]
     assert failed == [r.name for r in results if not r.passed] and "fast: success rate" in failed
     assert root.find("testsuite").get("failures") == str(len(failed))
+
+
+def test_a_subset_of_one_arm_against_its_other_trials_is_decided_by_fisher() -> None:
+    from pih.config.expect import Comparison
+
+    near_first = [(i <= 10, 5.0 if i <= 10 else 60.0) for i in range(19)] + [(True, 8.0)]  # x_mm = 0.1 i
+    view = make_run({"fast": near_first})
+    claim = {"name": "near starts succeed more", "metric": "success", "a": "fast", "b": "fast",
+             "within": {"field": "initial_error.x_mm", "max": 1.0}}  # fmt: skip
+    result = judge_comparison(view, Comparison.model_validate({**claim, "relation": ">"}), "synthetic")
+    # 11/11 inside against 1/9 outside: P = C(12,11) C(8,0) / C(20,11) by the hypergeometric = 12/167960
+    assert result.passed and "11/11 inside vs 1/9 outside" in result.value
+    assert float(result.value.rsplit("p = ", 1)[1]) == pytest.approx(12 / 167960, rel=1e-2)
+    assert not judge_comparison(view, Comparison.model_validate({**claim, "relation": "<="}), "synthetic").passed
+    with pytest.raises(ValueError, match="give `within`"):
+        Comparison.model_validate({**claim, "within": None, "relation": ">="})
+
+
+def test_within_restricts_a_paired_comparison_to_the_trials_it_selects() -> None:
+    from pih.config.expect import Comparison
+
+    view = make_run({"fast": FAST, "slow": SLOW})
+    claim = Comparison.model_validate({"name": "n", "metric": "success", "a": "fast", "relation": ">", "b": "slow",
+                                       "within": {"field": "initial_error.x_mm", "min": 1.15}})  # fmt: skip
+    result = judge_comparison(view, claim, "synthetic")  # trials 12-19: fast 6 of 8, slow none
+    assert "6/8 vs 0/8 on the same trials" in result.value and result.passed
+    assert "on trials with 1.15 ≤ initial_error.x_mm" in result.expected
