@@ -137,6 +137,11 @@ def judge_comparison(view: RunView, comparison: Comparison, campaign: str) -> Ch
     shows the opposite at α."""
     alternative = _STRICT.get(comparison.relation) or _WEAK_OPPOSITE[comparison.relation]
     strict = comparison.relation in _STRICT
+    fields = [comparison.metric] + ([comparison.within.field] if comparison.within else [])
+    missing = [f for f in fields if f not in view.frame]
+    if missing:
+        return CheckResult(campaign, comparison.name, "–", comparison.claim(), False,
+                           f"no row of this run has the field {', '.join(map(repr, missing))}")  # fmt: skip
     if comparison.one_arm:
         p, value, pairs = _subset_test(view, comparison, alternative)
     else:

@@ -137,6 +137,8 @@ def test_a_subset_of_one_arm_against_its_other_trials_is_decided_by_fisher() -> 
     assert result.passed and "11/11 inside vs 1/9 outside" in result.value
     assert float(result.value.rsplit("p = ", 1)[1]) == pytest.approx(12 / 167960, rel=1e-2)
     assert not judge_comparison(view, Comparison.model_validate({**claim, "relation": "<="}), "synthetic").passed
+    typo = Comparison.model_validate({**claim, "relation": ">=", "within": {"field": "initial_error.xmm", "max": 1}})
+    assert judge_comparison(view, typo, "synthetic").detail == "no row of this run has the field 'initial_error.xmm'"
     with pytest.raises(ValueError, match="give `within`"):
         Comparison.model_validate({**claim, "within": None, "relation": ">="})
 
