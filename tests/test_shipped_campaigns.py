@@ -21,10 +21,11 @@ from pih.rows import differing_fields, row_key
 from tests.conftest import REPO
 
 GOLDEN = json.loads((REPO / "tests" / "data" / "golden_rows.json").read_text())
-# the four slowest (CaR's 0.1 ms steps, times 2-5 arms) rerun their first golden trial (car_vertical, whose
-# Table II test needs two, its first 2), the rest all 4: the suite stays under 5 minutes on 2 cores, and
-# campaigns/regression/regression_car.yaml (run by .ci/run) holds 20 more CaR trials to their blessed rows
-TRIALS = {"car_spiral_baseline": 1, "car_friction": 1, "car_correction_angle": 1, "car_vertical": 2}
+# the slowest (CaR's 0.1 ms steps, times 1-5 arms) rerun their first golden trial (car_vertical, whose Table II
+# test needs two, and car_horizontal, their first 2), the rest all 4: the suite stays under 5 minutes on 2
+# cores, and campaigns/regression/regression_car.yaml (run by .ci/run) holds 20 more CaR trials to their rows
+TRIALS = {"car_spiral_baseline": 1, "car_friction": 1, "car_correction_angle": 1, "car_vertical": 2,
+          "car_horizontal": 2}  # fmt: skip
 pytestmark = pytest.mark.slow
 
 
@@ -172,8 +173,12 @@ def test_huang_square_runs_end_to_end_at_one_trial(tmp_path, tiny_segnet) -> Non
     (models / "huang_square").mkdir(parents=True)
     for source in (net.path, net.path.with_suffix(".json")):  # the session's tiny net, where the campaign looks
         (models / "huang_square" / source.name.replace(net.path.stem, "segnet")).write_bytes(source.read_bytes())
+    campaign = yaml.safe_load((REPO / "campaigns" / "huang_square.yaml").read_text())
+    campaign["initial_error"]["deflection"]["max_deg"] = 15.0  # trial 0 then starts 15° off, not 87°: the blind
+    path = tmp_path / "huang_square.yaml"  # search walks a sixth as far, and everything else runs as shipped
+    path.write_text(yaml.safe_dump(campaign, sort_keys=False, allow_unicode=True))
     out = tmp_path / "run"
-    args = ["run", "campaign", str(REPO / "campaigns" / "huang_square.yaml"), "--trials", "1", "--out", str(out)]
+    args = ["run", "campaign", str(path), "--trials", "1", "--out", str(out)]
     result = CliRunner().invoke(app, [*args, "--jobs", "2", "--models", str(models)])
     assert result.exit_code == 0, result.output
     rows = pd.read_json(out / "trials.jsonl", lines=True)
