@@ -19,11 +19,11 @@ strategies:
 expect:
   blessed:
     run: /tmp/regrun/ref_square
-    date: '2026-12-15T06:19:39+00:00'
+    date: '2026-12-15T06:48:46+00:00'
     trials: 6
     seed: 103
     campaign_hash: 496ce7df320d9f103fb9999541603a2719806733facfbf44998d3420371e75f8
-    code: {version: 0.1.0, commit: 9e843a2d4801bc5eac1cd70f7800b4681728f517, dirty: true, source_sha256: a4981a0a2022692b8662ac682f8e2106707a227a4ce6bc2cc8ad9bb405cb9f06}
+    code: {version: 0.1.0, commit: 4784443337a3e907387004fefea74f84dcf906ba, dirty: true, source_sha256: 53fa6c40362bb1eda9045d12b0a65ee7ff693e7942a750442f1ddd9f11adf3ce}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_square.reference.jsonl

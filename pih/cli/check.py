@@ -242,17 +242,10 @@ def run_target(
 
 def judge(item: Target, run_dir: RunDirectory) -> tuple[list[CheckResult], str]:
     """The run's results against the campaign's expectations, and which mode decided (exact or bands)."""
-    from pih.errors import InputError
     from pih.report.expectations import check_run, exact_mode_blocker, exact_result
     from pih.report.view import RunView
 
-    manifest = run_dir.read_manifest()
-    rows, cut = run_dir.read_rows()
-    if cut is not None or manifest.get("status") != "complete":
-        raise InputError(
-            f"{run_dir.path}: the run is not finished (status {manifest.get('status')!r}); finish it with "
-            f"pih run campaign {item.path} --out {run_dir.path} --resume"
-        )
+    manifest, rows = finished_run(run_dir, item.path)
     refuse_other_campaign(item, manifest, run_dir)
     expect = item.spec.expect
     assert expect is not None
@@ -264,6 +257,21 @@ def judge(item: Target, run_dir: RunDirectory) -> tuple[list[CheckResult], str]:
         return results, f"bands ({blocker})"
     reference = read_reference_rows(item.path.parent / expect.blessed.rows)
     return [exact_result(item.spec.name, rows, reference), *results], "exact (code, seed and libraries as blessed)"
+
+
+def finished_run(run_dir: RunDirectory, campaign: Path) -> tuple[dict, list[Row]]:
+    """The manifest and rows of a run that finished; one still running, interrupted or cut short is bad input
+    naming the command that finishes it."""
+    from pih.errors import InputError
+
+    manifest = run_dir.read_manifest()
+    rows, cut = run_dir.read_rows()
+    if cut is not None or manifest.get("status") != "complete":
+        raise InputError(
+            f"{run_dir.path}: the run is not finished (status {manifest.get('status')!r}); finish it with "
+            f"pih run campaign {campaign} --out {run_dir.path} --resume"
+        )
+    return manifest, rows
 
 
 def refuse_other_campaign(item: Target, manifest: dict, run_dir: RunDirectory, *, same_seed: bool = False) -> None:
@@ -340,13 +348,10 @@ def bless_run(target: Path, *, campaign: Path | None, configs: Path | None, mode
     if not (target / MANIFEST).is_file():
         raise InputError(f"--bless {target}: not a run directory (no {MANIFEST}); bless a finished run")
     directory = RunDirectory(target)
-    manifest = directory.read_manifest()
     path = campaign_file_of(directory, campaign)
     spec = load_campaign(path, configs=configs, models=models)
     item = Target(path, spec, directory, None, configs, models)
-    rows, cut = directory.read_rows()
-    if cut is not None or manifest.get("status") != "complete":
-        raise InputError(f"--bless {target}: the run is not finished (status {manifest.get('status')!r})")
+    manifest, rows = finished_run(directory, path)
     refuse_other_campaign(item, manifest, directory, same_seed=True)
     expected = spec.trials * len(spec.arms())
     if len(rows) != expected:

@@ -15,7 +15,7 @@ import numpy as np
 from pih.config.expect import Comparison
 from pih.report.bands import count_ceiling, mean_band, rate_band, ratio_floor
 from pih.report.expectations import EXACT_LIBRARIES, portable_campaign_hash, portable_model_files
-from pih.report.frames import column
+from pih.report.frames import column, success_times
 from pih.report.summary import summarise
 from pih.report.view import RunView
 
@@ -42,7 +42,7 @@ def blessed_expect(
         if not math.isnan(figures["success_rate"]):
             low, high = rate_band(int(figures["successes"]), trials, confidence=confidence)
             bands["success_rate"] = [_down(low), _up(high)]
-        times = column(group, "time_s")[group["success"].astype(bool)].dropna().to_numpy()
+        times = success_times(group).to_numpy()
         if len(times) >= 2:
             low, high = mean_band(times, confidence=confidence, rng=rng)
             bands["mean_time_s"] = [_down(max(low, 0.0)), _up(high)]

@@ -15,7 +15,7 @@ from pih.report.figures import write_figures
 from pih.report.markdown import report_blocks
 from pih.report.sections import sections_for
 from pih.report.summary import summarise
-from pih.report.table import Block, Table, markdown_lines, tables_of
+from pih.report.table import Block, markdown_text, tables_of
 from pih.report.view import RunView
 from pih.store import CutLine, RunDirectory
 
@@ -27,7 +27,6 @@ class Report:
     markdown: str
     cut: CutLine | None
     figures: list[Path]
-    tables: list[Table] = field(default_factory=list)  # every table of report.md, in order
     latex: list[Path] = field(default_factory=list)  # tables/<name>.tex, with --latex
 
 
@@ -44,13 +43,13 @@ def build_report(run_dir: RunDirectory, *, latex: bool = False) -> Report:
         sections += section.content(view, labels)
         figures += section.figures(view, labels, run_dir.path)
     blocks = report_blocks(summary, view, sections, figures)
-    markdown = "\n".join(markdown_lines(blocks)) + "\n"
+    markdown = markdown_text(blocks)
     run_dir.write_text("summary.csv", summary.to_csv(index=False))
     run_dir.write_text("report.md", markdown)
-    tables = tables_of(blocks)
     written = []
     if latex:
         from pih.report.latex import write_latex_tables
 
-        written = write_latex_tables(run_dir, tables, title=str(view.campaign.get("name", run_dir.path.name)))
-    return Report(summary=summary, view=view, markdown=markdown, cut=cut, figures=figures, tables=tables, latex=written)
+        title = str(view.campaign.get("name", run_dir.path.name))
+        written = write_latex_tables(run_dir, tables_of(blocks), title=title)
+    return Report(summary=summary, view=view, markdown=markdown, cut=cut, figures=figures, latex=written)

@@ -19,7 +19,7 @@ import pandas as pd
 
 from pih.config.expect import Blessed, Comparison, ExpectSpec, in_band
 from pih.report.cells import pct
-from pih.report.frames import column, ok_rows
+from pih.report.frames import column, ok_rows, success_times
 from pih.report.paired import mcnemar_exact, paired_t_p
 from pih.report.stats import fisher_p, welch_p
 from pih.report.summary import summarise
@@ -122,10 +122,7 @@ def _metric(a: pd.DataFrame, b: pd.DataFrame, comparison: Comparison) -> tuple[p
 def _values(rows: pd.DataFrame, comparison: Comparison) -> pd.Series:
     if comparison.metric == "success":
         return rows["success"].astype(bool)
-    values = column(rows, comparison.metric)
-    if comparison.metric == "time_s":
-        values = values[rows["success"].astype(bool)]
-    return values.dropna()
+    return success_times(rows) if comparison.metric == "time_s" else column(rows, comparison.metric).dropna()
 
 
 _STRICT = {"<": "less", ">": "greater"}
@@ -183,21 +180,20 @@ def _subset_test(view: RunView, comparison: Comparison, alternative: str) -> tup
     return p, value, groups
 
 
-def portable_campaign(campaign: dict[str, Any], models: str | None) -> dict[str, Any]:
+def portable_campaign(campaign: Any, models: str | None) -> Any:
     """A resolved campaign (JSON form) with model files named relative to the `models` folder, so two checkouts
     of one project in different places agree (resolved specs hold absolute paths)."""
-    models = (models or "").rstrip("/")
+    if isinstance(campaign, dict):
+        return {k: portable_campaign(v, models) for k, v in campaign.items()}
+    if isinstance(campaign, list):
+        return [portable_campaign(v, models) for v in campaign]
+    return portable_path(campaign, models) if isinstance(campaign, str) else campaign
 
-    def portable(value: Any) -> Any:
-        if isinstance(value, dict):
-            return {k: portable(v) for k, v in value.items()}
-        if isinstance(value, list):
-            return [portable(v) for v in value]
-        if models and isinstance(value, str) and value.startswith(models + "/"):
-            return "models:" + value[len(models) + 1 :]
-        return value
 
-    return portable(campaign)
+def portable_path(value: str, models: str | None) -> str:
+    """A path inside the `models` folder as `models:<relative path>`; any other string as it is."""
+    folder = (models or "").rstrip("/")
+    return "models:" + value[len(folder) + 1 :] if folder and value.startswith(folder + "/") else value
 
 
 def portable_campaign_hash(manifest: dict[str, Any]) -> str:
@@ -210,7 +206,7 @@ def portable_model_files(manifest: dict[str, Any]) -> dict[str, str]:
     """The run's model files' SHA-256, named as `portable_campaign` names them."""
     models = (manifest.get("paths") or {}).get("models")
     files = manifest.get("model_files") or {}
-    return {portable_campaign({"path": path}, models)["path"]: digest for path, digest in files.items()}
+    return {portable_path(path, models): digest for path, digest in files.items()}
 
 
 def exact_mode_blocker(manifest: dict[str, Any], blessed: Blessed) -> str | None:

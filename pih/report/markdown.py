@@ -9,7 +9,7 @@ from pathlib import Path
 import pandas as pd
 
 from pih.report.cells import num, pct, rate_cell
-from pih.report.table import Block, Table, markdown_lines
+from pih.report.table import Block, Table, markdown_text
 from pih.report.view import RunView
 
 TIMES_NOTE = "times are simulated seconds of the successful trials"
@@ -107,4 +107,4 @@ def report_blocks(summary: pd.DataFrame, view: RunView, sections: list[Block], f
 
 def render_report(summary: pd.DataFrame, view: RunView, sections: list[Block], figures: list[Path]) -> str:
     """report.md's text."""
-    return "\n".join(markdown_lines(report_blocks(summary, view, sections, figures))) + "\n"
+    return markdown_text(report_blocks(summary, view, sections, figures))

@@ -60,6 +60,11 @@ def markdown_lines(blocks: Sequence[Block]) -> list[str]:
     return lines
 
 
+def markdown_text(blocks: Sequence[Block]) -> str:
+    """Blocks as a Markdown document's text."""
+    return "\n".join(markdown_lines(blocks)) + "\n"
+
+
 def tables_of(blocks: Sequence[Block]) -> list[Table]:
     """The tables among the blocks, in order."""
     return [block for block in blocks if isinstance(block, Table)]

@@ -21,7 +21,6 @@ from __future__ import annotations
 import contextlib
 import functools
 import logging
-import platform
 import signal
 import socket
 import threading
@@ -35,7 +34,7 @@ import pih
 from pih.cards import card_path, file_hash
 from pih.errors import ExecutorFailed, InputError
 from pih.run.executors import Executor
-from pih.run.provenance import LIBRARIES, library_version, source_hash
+from pih.run.provenance import library_versions, source_hash
 
 if TYPE_CHECKING:
     from distributed import Client, Future, LocalCluster
@@ -275,8 +274,12 @@ _CHECKED: set[tuple[str, str]] = set()  # model files this worker process has fo
 
 def worker_facts(files: Sequence[tuple[str, str]]) -> dict[str, Any]:
     """What decides whether this process computes the client's rows: host, versions, pih's source, model files."""
-    versions = {"python": platform.python_version(), **{name: library_version(name) for name in LIBRARIES}}
-    return {"host": socket.gethostname(), "versions": versions, "source": _source(), "files": _file_problems(files)}
+    return {
+        "host": socket.gethostname(),
+        "versions": library_versions(),
+        "source": _source(),
+        "files": _file_problems(files),
+    }
 
 
 def _file_problems(files: Iterable[tuple[str, str]]) -> list[str]:

@@ -48,7 +48,7 @@ def new_manifest(
         "paths": {"configs": str(project.configs), "models": str(project.models)} if project else None,
         "model_files": model_files or {},
         "code": code_version(),
-        "versions": {"python": platform.python_version(), **{name: library_version(name) for name in LIBRARIES}},
+        "versions": library_versions(),
         "host": {"name": socket.gethostname(), "platform": platform.platform(), "cpus": os.cpu_count()},
         "started": now(),
         "command": sys.argv,
@@ -83,6 +83,11 @@ def source_hash(package: Path) -> str:
 
 def now() -> str:
     return dt.datetime.now(dt.UTC).isoformat(timespec="seconds")
+
+
+def library_versions() -> dict[str, str | None]:
+    """Python's version and each of LIBRARIES': what a manifest records and a Dask worker is checked against."""
+    return {"python": platform.python_version(), **{name: library_version(name) for name in LIBRARIES}}
 
 
 def library_version(name: str) -> str | None:

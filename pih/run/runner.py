@@ -104,7 +104,6 @@ def run_campaign(
                     if on_row:
                         on_row(result.row)
             except (KeyboardInterrupt, ExecutorFailed) as exc:
-                pool.close()
                 manifest.update(status="interrupted", interrupted=now())
                 run_dir.write_manifest(manifest)
                 counts = f"{len(finished)} trials recorded this time, {len(todo) - len(finished)} left"
