@@ -1,9 +1,11 @@
 # yaml-language-server: $schema=../docs/campaign.schema.json
-# Archimedes spiral baseline on the keyed-peg paper's round geometry (paper 000, III-A.2 and Table 2).
+# The Archimedes spiral alone on a plain round peg (no key, no keyway): not a table of paper 000, whose spiral
+# baseline runs on the keyed peg in huang_circular.yaml; the starts are that paper's (III-A.2).
 name: spiral_60mm
 description: >
-  30 trials of the Archimedes spiral, 60 mm peg into a 60.1 mm hole, starts uniform in a 0.6 mm disc
-  around the hole axis (paper 000, III-A.2: "the radius is less than 0.6 mm").
+  30 trials of the Archimedes spiral, plain round 60 mm peg (no key) into a 60.1 mm hole, starts uniform in a
+  0.6 mm disc around the hole axis as paper 000 draws them (III-A.2: "the radius is less than 0.6 mm"); the
+  paper's keyed-peg spiral is huang_circular's.
 seed: 20240601
 trials: 30                       # paper 000, IV-A: 30 sets of experiments
 scenario: round_60mm             # configs/scenarios/round_60mm.yaml

@@ -140,7 +140,7 @@ def camera_lines(spec: CampaignSpec, task: TrialTask) -> Iterator[str]:
     place(rig, robot, task.initial_error)
     assert isinstance(robot, Carriage)
     for name in cameras:
-        sensor = robot.cameras[name]
+        sensor = rig.sensors[name]
         sensor.capture(rig.data, time_s=0.0)
         start = time.perf_counter()
         for _ in range(FRAMES_TIMED):
@@ -190,7 +190,9 @@ def bench_campaign(spec: CampaignSpec, *, jobs: int) -> Iterator[str]:
 
 def echo_task(task: TrialTask) -> TrialResult:
     """A trial that does nothing: what an executor costs per task (the task shipped, a small row back)."""
-    return TrialResult(row={"trial": task.trial, "strategy": task.strategy.label})
+    return TrialResult(row={"trial": task.trial, "strategy": task.strategy.label, "seed": task.seed, "status": "ok",
+                            "success": False, "time_s": 0.0, "reason": "", "initial_error": {}, "wall_s": 0.0,
+                            **({"variant": task.variant} if task.variant is not None else {})})  # fmt: skip
 
 
 def warm_worker(scenario: ScenarioSpec) -> None:

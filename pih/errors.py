@@ -10,11 +10,14 @@ class InputError(Exception):
 
 
 class ModelFileError(InputError):
-    """A model file a campaign names is unusable (altered, trained on another scenario, corrupt card)."""
+    """A model file a campaign names is unusable (altered, trained on another scenario, corrupt card);
+    `training` is the command that makes it and `where` the campaign's file:line naming it, where known."""
 
-    def __init__(self, path: Path, message: str) -> None:
+    def __init__(self, path: Path, message: str, *, training: str = "", where: str = "") -> None:
         super().__init__(message)
         self.path = path
+        self.training = training
+        self.where = where
 
 
 class MissingModel(ModelFileError):
@@ -28,4 +31,13 @@ class CheckFailed(Exception):
 class ExecutorFailed(Exception):
     """The machinery running the trials failed, not the input nor a check (a Dask scheduler that vanished, a trial
     that kept killing its workers): the CLI prints the message and exits 1; the rows so far are on disk, the run
-    is marked interrupted, and `--resume` finishes it."""
+    is marked interrupted, and `--resume` finishes it (unless `resumable` is False: the run never started)."""
+
+    def __init__(self, message: str, *, resumable: bool = True) -> None:
+        super().__init__(message)
+        self.resumable = resumable
+
+
+class StorageFailed(ExecutorFailed):
+    """A run's files could not be written mid-run (a full disk, a read-only directory): exit 1 with the message;
+    the rows so far are on disk and `--resume` finishes the run once the disk has room."""

@@ -20,6 +20,7 @@ from pydantic import BaseModel, ValidationError
 
 from pih.cards import file_hash
 from pih.config import CampaignSpec, InitialErrorSpec, ModelFile, RobotSpec, ScenarioSpec, SensorSpec, StrategySpec
+from pih.config.campaign import MAX_ROWS
 from pih.config.loading import document_from_dict, load_document, validate
 from pih.config.messages import describe_validation_error, key_path
 from pih.config.project import Project, find_project
@@ -41,11 +42,12 @@ def load_campaign(
     seed: int | None = None,
     configs: Path | None = None,
     models: Path | None = None,
-    warnings: list[str] | None = None,
+    warnings: list[MissingModel] | None = None,
 ) -> CampaignSpec:
     """Read, resolve and validate a campaign file with every plugin check (`trials`, `seed`: CLI overrides).
 
-    With a `warnings` list, a model file that is not trained yet is a warning appended there, not an error.
+    With a `warnings` list, a model file that is not trained yet is appended there (its message located in the
+    campaign, its `path` and the `training` command that makes it), not raised.
     """
     return load_spec(path, CampaignSpec, configs=configs, models=models, warnings=warnings, trials=trials, seed=seed)
 
@@ -56,7 +58,7 @@ def load_spec(
     *,
     configs: Path | None = None,
     models: Path | None = None,
-    warnings: list[str] | None = None,
+    warnings: list[MissingModel] | None = None,
     **overrides: Any,
 ) -> SpecModel:
     """Any spec with a `scenario:` (a campaign, a training set-up), fragments expanded and plugins checked."""
@@ -124,7 +126,7 @@ def _in_full(params: BaseModel) -> dict[str, Any]:
 class _Checker:
     """The plugin checks of one document, each error located in it."""
 
-    def __init__(self, doc: Document, project: Project, warnings: list[str] | None) -> None:
+    def __init__(self, doc: Document, project: Project, warnings: list[MissingModel] | None) -> None:
         self.doc = doc
         self.project = project
         self.warnings = warnings
@@ -137,11 +139,15 @@ class _Checker:
     def resolve(self, spec: SpecModel) -> SpecModel:
         scenario = self.scenario(spec.scenario, ("scenario",))  # type: ignore[attr-defined]
         if not isinstance(spec, CampaignSpec):
+            if isinstance(getattr(spec, "out", None), str):  # a training set-up writes into the models folder
+                self._model_path(spec.out, ("out",))  # type: ignore[attr-defined]
             return spec.model_copy(update={"scenario": scenario})
+        self.size(spec)
         self.initial_error(scenario, spec.initial_error, ("initial_error",))
         strategies = [self.strategy(s, ("strategies", i)) for i, s in enumerate(spec.strategies)]
         model_files = set().union(*(model_fields(STRATEGIES.get(s.name).Params) for s in strategies))
-        variants = [v.model_copy(update={"params": self._resolve_models(v.params, model_files)}) for v in spec.variants]
+        variants = [v.model_copy(update={"params": self._resolve_models(v.params, model_files, ("variants", i))})
+                    for i, v in enumerate(spec.variants)]  # fmt: skip
         resolved = spec.model_copy(update={"scenario": scenario, "strategies": strategies, "variants": variants})
         for i, strategy in enumerate(strategies):
             self.runnable(strategy, scenario, ("strategies", i))
@@ -170,6 +176,16 @@ class _Checker:
         for i, strategy in enumerate(strategies if isinstance(strategies, list) else []):
             if isinstance(strategy, dict) and isinstance(strategy.get("name"), str):
                 self._plugin(STRATEGIES, strategy["name"], ("strategies", i, "name"))
+
+    def size(self, spec: CampaignSpec) -> None:
+        """A run holds at most MAX_ROWS rows (trials × arms)."""
+        rows = spec.row_count()
+        if rows > MAX_ROWS:
+            arms = rows // spec.trials
+            raise InputError(
+                f"{self.doc.locate(('trials',))}: trials: {spec.trials} trials × {arms} arm(s) = {rows:,} rows; a run "
+                f"holds at most {MAX_ROWS:,}: split the study into campaigns with other seeds (got {spec.trials})"
+            )
 
     def scenario(self, scenario: ScenarioSpec, at: tuple[Any, ...]) -> ScenarioSpec:
         """Scene, robot and sensors looked up; their keys validated, defaults filled in."""
@@ -232,7 +248,7 @@ class _Checker:
     def strategy(self, strategy: StrategySpec, at: tuple[Any, ...]) -> StrategySpec:
         cls = self._plugin(STRATEGIES, strategy.name, (*at, "name"))
         params = self.params(cls.Params, strategy.params, (*at, "params"))
-        return strategy.model_copy(update={"params": self._resolve_models(params, model_fields(cls.Params))})
+        return strategy.model_copy(update={"params": self._resolve_models(params, model_fields(cls.Params), at)})
 
     def runnable(self, strategy: StrategySpec, scenario: ScenarioSpec, at: tuple[Any, ...]) -> None:
         """The strategy drives the scenario's robot kind, and the scene gives it every primitive it needs."""
@@ -265,11 +281,12 @@ class _Checker:
                     raise MissingModel(Path(value), f"params.{field}: {value} not found")
             cls.check_campaign(params, campaign)
         except ModelFileError as exc:
-            message = f"{self.doc.locate(at)}: {key_path(at)} {name}: {exc}; {self.project.training_command(exc.path)}"
+            training, where = self.project.training_command(exc.path), self.doc.locate(at)
+            message = f"{where}: {key_path(at)} {name}: {exc}; {training}"
             if isinstance(exc, MissingModel) and self.warnings is not None:
-                self.warnings.append(message)
+                self.warnings.append(MissingModel(exc.path, message, training=training, where=where))
                 return
-            raise type(exc)(exc.path, message) from None
+            raise type(exc)(exc.path, message, training=training, where=where) from None
         except InputError as exc:
             raise InputError(f"{self.doc.locate(at)}: {key_path(at)} {name}: {exc}") from None
 
@@ -308,10 +325,17 @@ class _Checker:
         except InputError as exc:
             raise InputError(f"{self.doc.locate(at)}: {key_path(at)}: {exc}") from None
 
-    def _resolve_models(self, params: dict[str, Any], fields: set[str]) -> dict[str, Any]:
-        """Model-file params (`fields`) named relative to the models folder, as absolute paths."""
-        return {k: str(self.project.model_path(v)) if k in fields and isinstance(v, str) else v
+    def _resolve_models(self, params: dict[str, Any], fields: set[str], at: tuple[Any, ...]) -> dict[str, Any]:
+        """Model-file params (`fields`) named relative to the models folder, as absolute paths inside it."""
+        return {k: str(self._model_path(v, (*at, "params", k))) if k in fields and isinstance(v, str) else v
                 for k, v in params.items()}  # fmt: skip
+
+    def _model_path(self, value: str, at: tuple[Any, ...]) -> Path:
+        """`value` resolved in the models folder; one that leaves it is an InputError at its key."""
+        try:
+            return self.project.model_path(value)
+        except InputError as exc:
+            raise InputError(f"{self.doc.locate(at)}: {key_path(at)}: {exc}") from None
 
 
 def model_digests(spec: CampaignSpec) -> dict[str, str]:

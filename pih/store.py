@@ -11,23 +11,21 @@ import fcntl
 import json
 import os
 import re
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
 from pih.errors import InputError
+from pih.rows import Row, RowKey, describe_key, label_slug, parse_row_line, row_key, strict_json
 
 MANIFEST = "manifest.json"
+SCENE_XML = "scene.xml"
 TRIALS = "trials.jsonl"
 LOCK = ".lock"
 ARTIFACT_FOLDERS = ("traces", "images")
+TMP_SUFFIX = ".tmp"
 _CUT_TRIAL = re.compile(r'^\{"trial":\s*(\d+),\s*"strategy":\s*("(?:[^"\\]|\\.)*")')
-
-
-def label_slug(label: str) -> str:
-    """A strategy label as a file-name part: every character that is not a letter or digit becomes '_'."""
-    return "".join(c if c.isalnum() else "_" for c in label).strip("_")
 
 
 def trace_name(trial: int, label: str) -> str:
@@ -56,6 +54,79 @@ class CutLine:
         return f"line {self.line}, {which}"
 
 
+def parse_rows(
+    raw: bytes, path: Path, *, fix: Callable[[int], str], allow_cut: bool = True
+) -> tuple[list[Row], CutLine | None]:
+    """The rows of a JSON-lines file of trial rows (a run's trials.jsonl, a blessed reference), and its last line
+    when a kill cut it short (`allow_cut`; otherwise that too is corrupt).
+
+    Every complete line must be a strict-JSON row with its contract fields typed (`pih.rows.parse_row_line`),
+    and no two lines may hold the same (trial, arm, variant): InputError naming the line (both lines for a
+    duplicate) with `fix(line)`, what repairs it.
+    """
+    lines = raw.split(b"\n")
+    complete, tail = lines[:-1], lines[-1]
+    rows: list[Row] = []
+    seen: dict[RowKey, int] = {}
+    for number, line in enumerate(complete, start=1):
+        if not line.strip():
+            continue
+        try:
+            row = parse_row_line(line)
+        except ValueError as exc:
+            raise InputError(f"{path}:{number}: corrupt trial row ({exc}). {fix(number)}") from None
+        key = row_key(row)
+        if key in seen:
+            raise InputError(
+                f"{path}:{number}: a second row for {describe_key(key)}, which line {seen[key]} already holds: a "
+                f"corrupt run (one row per trial, arm and variant). {fix(number)}"
+            )
+        seen[key] = number
+        rows.append(row)
+    if not tail.strip():
+        return rows, None
+    if not allow_cut:
+        raise InputError(f"{path}:{len(complete) + 1}: corrupt trial row (cut short: no line end). "
+                         f"{fix(len(complete) + 1)}")  # fmt: skip
+    return rows, _cut_line(len(complete) + 1, tail)
+
+
+def _cut_line(number: int, tail: bytes) -> CutLine:
+    match = _CUT_TRIAL.match(tail.decode(errors="replace"))
+    if match is None:
+        return CutLine(number, None, None)
+    return CutLine(number, int(match.group(1)), json.loads(match.group(2)))
+
+
+def manifest_problem(manifest: Any) -> str | None:
+    """What a manifest lacks that every reader needs, or None: the resolved campaign (a mapping with its name,
+    seed, trials and strategies) and, where recorded, the arms (each a mapping with a label and a strategy)."""
+    if not isinstance(manifest, dict):
+        return f"not a JSON object but {type(manifest).__name__}"
+    campaign = manifest.get("campaign")
+    if not isinstance(campaign, dict):
+        return (
+            "no 'campaign' mapping" if campaign is None else f"'campaign' is {type(campaign).__name__}, not a mapping"
+        )
+    for key, kind, ok in (("name", "a string", str), ("seed", "an integer", int), ("trials", "an integer", int),
+                          ("strategies", "a list", list)):  # fmt: skip
+        if not isinstance(campaign.get(key), ok) or isinstance(campaign.get(key), bool):
+            return f"campaign.{key} is {json.dumps(campaign.get(key))[:40]}, not {kind}"
+    arms = manifest.get("arms", [])
+    if not isinstance(arms, list):
+        return f"'arms' is {type(arms).__name__}, not a list"
+    for i, arm in enumerate(arms):
+        if not isinstance(arm, dict) or not all(isinstance(arm.get(k), str) for k in ("label", "strategy")):
+            return f"arms[{i}] is not a mapping with a 'label' and a 'strategy'"
+    if "status" in manifest and not isinstance(manifest["status"], str):
+        return f"'status' is {json.dumps(manifest['status'])[:40]}, not a string"
+    return None
+
+
+def _leftover(path: Path) -> bool:
+    return path.name == LOCK or path.name.endswith(TMP_SUFFIX)
+
+
 class RunDirectory:
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
@@ -81,8 +152,9 @@ class RunDirectory:
                 f"{self.manifest_path}:{exc.lineno}" if isinstance(exc, json.JSONDecodeError) else self.manifest_path
             )
             raise InputError(f"{where}: corrupt manifest: {getattr(exc, 'msg', exc)}") from None
-        if not isinstance(data, dict) or "campaign" not in data:
-            raise InputError(f"{self.manifest_path}: corrupt manifest: no 'campaign' key")
+        problem = manifest_problem(data)
+        if problem is not None:
+            raise InputError(f"{self.manifest_path}: corrupt manifest: {problem}")
         return data
 
     def write_text(self, name: str, text: str) -> Path:
@@ -90,63 +162,75 @@ class RunDirectory:
         return self.write_bytes(name, text.encode())
 
     def write_bytes(self, name: str, data: bytes) -> Path:
+        """Write `name` atomically; a write that fails (a full disk) leaves the old file and no temporary."""
         target = self.path / name
         target.parent.mkdir(parents=True, exist_ok=True)
-        tmp = target.with_name(target.name + ".tmp")
-        tmp.write_bytes(data)
-        os.replace(tmp, target)
+        tmp = target.with_name(target.name + TMP_SUFFIX)
+        try:
+            tmp.write_bytes(data)
+            os.replace(tmp, target)
+        except BaseException:
+            with contextlib.suppress(OSError):
+                tmp.unlink()
+            raise
         return target
+
+    def write_manifest_in_place(self, manifest: dict[str, Any]) -> None:
+        """Rewrite the manifest where it is, for when the disk is too full for an atomic write's temporary: the
+        blocks the old file holds take the new text (not atomic, so only the last resort of a run that must
+        record that it stopped)."""
+        text = (json.dumps(manifest, indent=2, sort_keys=True) + "\n").encode()
+        with self.manifest_path.open("r+b") as handle:
+            handle.write(text)
+            handle.truncate(len(text))
+            handle.flush()
+            os.fsync(handle.fileno())
+
+    def holds_files(self) -> bool:
+        """Whether the directory holds anything but its lock and temporaries a stopped write left."""
+        return self.path.is_dir() and any(not _leftover(p) for p in self.path.iterdir())
+
+    def remove_leftovers(self) -> list[Path]:
+        """Delete the temporaries (`*.tmp`) an interrupted write left here and in the artifact folders."""
+        removed = []
+        for folder in (self.path, *(self.path / f for f in ARTIFACT_FOLDERS)):
+            for path in folder.glob(f"*{TMP_SUFFIX}") if folder.is_dir() else ():
+                with contextlib.suppress(OSError):
+                    path.unlink()
+                    removed.append(path)
+        return removed
 
     # ------------------------------------------------------------------ trials
 
     def read_rows(self, *, repair: bool = False) -> tuple[list[dict[str, Any]], CutLine | None]:
         """The finished rows, and the last line if a kill cut it short (its trial reruns on resume).
 
-        With `repair` the cut line is also removed from the file. Any other unreadable line is a corrupt
-        results file: InputError saying how to repair it, and nothing changed.
+        With `repair` the cut line is also removed from the file. Any other unreadable line, a row whose contract
+        fields are missing or mistyped, or two rows of one (trial, arm, variant) is a corrupt results file:
+        InputError saying how to repair it, and nothing changed.
         """
         if not self.trials_path.exists():
             return [], None
         raw = self.trials_path.read_bytes()
-        lines = raw.split(b"\n")
-        complete, tail = lines[:-1], lines[-1]
-        rows = []
-        for number, line in enumerate(complete, start=1):
-            if not line.strip():
-                continue
-            try:
-                row = json.loads(line)
-            except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-                raise InputError(self._corrupt(number, str(exc))) from None
-            if not isinstance(row, dict) or not {"trial", "strategy"} <= row.keys():
-                raise InputError(self._corrupt(number, "no 'trial'/'strategy'"))
-            rows.append(row)
-        cut = self._cut_line(len(complete) + 1, tail) if tail.strip() else None
+        rows, cut = parse_rows(raw, self.trials_path, fix=self._fix)
         if cut is not None and repair:
             with self.trials_path.open("r+b") as handle:
-                handle.truncate(len(raw) - len(tail))
+                handle.truncate(len(raw) - len(raw.split(b"\n")[-1]))
         return rows, cut
 
-    def _corrupt(self, number: int, problem: str) -> str:
+    def _fix(self, number: int) -> str:
         return (
-            f"{self.trials_path}:{number}: corrupt trial row ({problem}). Only a cut-short last line is repaired "
-            f"by itself; to redo this trial, delete line {number} (sed -i '{number}d' {self.trials_path}) and "
-            "finish the run with --resume"
+            f"Only a cut-short last line is repaired by itself; to redo this trial, delete line {number} "
+            f"(sed -i '{number}d' {self.trials_path}) and finish the run with --resume"
         )
-
-    @staticmethod
-    def _cut_line(number: int, tail: bytes) -> CutLine:
-        match = _CUT_TRIAL.match(tail.decode(errors="replace"))
-        if match is None:
-            return CutLine(number, None, None)
-        return CutLine(number, int(match.group(1)), json.loads(match.group(2)))
 
     def append(self, row: dict[str, Any]) -> None:
         """Append one row (trial and strategy first) and flush it to disk before the next trial is recorded."""
         ordered = {"trial": row["trial"], "strategy": row["strategy"]}
         ordered.update(sorted((k, v) for k, v in row.items() if k not in ordered))
+        line = strict_json(ordered) + "\n"  # before the file is opened: a row that cannot be written leaves no trace
         with self.trials_path.open("a") as handle:
-            handle.write(json.dumps(ordered, allow_nan=True) + "\n")
+            handle.write(line)
             handle.flush()
             os.fsync(handle.fileno())
 
@@ -159,9 +243,21 @@ class RunDirectory:
     # ------------------------------------------------------------------ locking
 
     @contextlib.contextmanager
-    def lock(self) -> Iterator[None]:
-        """Hold an exclusive lock on the directory; a second writer is refused at once."""
-        self.path.mkdir(parents=True, exist_ok=True)
+    def lock(self) -> Iterator[bool]:
+        """Hold an exclusive lock on the directory (created if need be); a second writer is refused at once.
+
+        Yields whether this call created the directory, so a writer that fails before writing anything can
+        leave no trace (`discard`).
+        """
+        created = False
+        if not self.path.is_dir():
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            try:
+                self.path.mkdir()
+                created = True
+            except FileExistsError:
+                if not self.path.is_dir():
+                    raise
         with (self.path / LOCK).open("a+") as handle:
             try:
                 fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
@@ -174,6 +270,12 @@ class RunDirectory:
             handle.write(f"pid {os.getpid()}")
             handle.flush()
             try:
-                yield
+                yield created
             finally:
                 fcntl.flock(handle, fcntl.LOCK_UN)
+
+    def discard(self) -> None:
+        """Remove the lock and the temporaries a writer left before it wrote anything (the folder stays)."""
+        self.remove_leftovers()
+        with contextlib.suppress(OSError):
+            (self.path / LOCK).unlink()

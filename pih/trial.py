@@ -14,9 +14,9 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from pih.config import LimitsSpec, ScenarioSpec, StrategySpec, spec_hash
-from pih.rows import Row, is_reserved, json_value
+from pih.rows import Row, RowKey, finite_or_null, is_reserved, json_value
 from pih.seeding import sensor_rng, strategy_rng
-from pih.sim.rig import InvalidSimulation, Rig, TrialStop
+from pih.sim.rig import InvalidSimulation, Rig, StateTampered, TrialStop
 from pih.sim.robots import ROBOTS, Robot
 from pih.sim.scenes import BuiltScene, build_scene
 from pih.sim.sensors import SENSORS, Sensor
@@ -38,8 +38,9 @@ class TrialTask:
     variant: str | None = None
 
     @property
-    def key(self) -> tuple[int, str]:
-        return self.trial, self.strategy.label
+    def key(self) -> RowKey:
+        """The row key of this task's row (`pih.rows.row_key`)."""
+        return self.trial, self.strategy.label, self.variant
 
 
 @dataclass
@@ -95,6 +96,18 @@ def place(rig: Rig, robot: Robot, initial_error: dict[str, float | str]) -> None
 _NO_RIG = {"time_s": 0.0, "finite": True, "max_penetration_mm": 0.0}
 
 
+def _untouched(rig: Rig, status: str, reason: str) -> tuple[str, str]:
+    """The trial's status and reason after the rig's end-of-trial check: a state or model changed outside the
+    physics step is `error`, a MuJoCo warning or a failure the strategy caught `invalid` (DESIGN.md section 7)."""
+    try:
+        rig.check_untouched()
+    except StateTampered as exc:
+        return "error", str(exc)
+    except InvalidSimulation as exc:
+        return "invalid", str(exc)
+    return status, reason
+
+
 def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig] = Rig) -> TrialResult:
     """The trial's row (DESIGN.md section 3) and, with `trace` (default: the task's), its time series."""
     wall_start = time.perf_counter()
@@ -125,9 +138,15 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
         reason = str(stop)
     except InvalidSimulation as exc:
         status, reason = "invalid", str(exc)
+    except StateTampered as exc:
+        status, reason = "error", str(exc)
     except Exception as exc:  # a bug in a strategy or scene must not end the campaign
         status = "error"
         reason = f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=-3)}"
+    if rig is not None and rig.armed and status != "error":
+        status, reason = _untouched(rig, status, reason)
+    if rig is not None and isinstance(rig.failure, StateTampered):
+        _SCENES.pop(spec_hash(task.scenario), None)  # the next trial here gets the scene as built, not as changed
     own: dict[str, Any] = {**(rig.notes if rig is not None else {}), **info}  # notes survive a stop
     truth = rig.ground_truth() if rig is not None else _NO_RIG
     measured = robot.measurements() if robot is not None else {}
@@ -149,6 +168,7 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
     row.update(measured)
     row.update(truth)
     row["wall_s"] = time.perf_counter() - wall_start
+    row = finite_or_null(row)  # strict JSON: a NaN the physics left (an invalid trial's offset) is null
     artifacts = []
     if trace and rig is not None and rig.trace is not None:
         artifacts.append(Artifact("traces", trace_name(task.trial, label), rig.trace.to_csv()))

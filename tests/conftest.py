@@ -149,3 +149,13 @@ def interruptible() -> None:
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+def contract_row(trial: int, strategy: str, **fields):
+    """A trial row with every contract field (DESIGN.md section 3) at a plain value, `fields` set over them: what
+    a test writes into a trials.jsonl by hand."""
+    row = {"trial": trial, "strategy": strategy, "strategy_name": "spiral", "seed": 1000 + trial, "status": "ok",
+           "success": False, "time_s": 1.0, "reason": "", "initial_error": {"x_mm": 0.0, "y_mm": 0.0},
+           "wall_s": 0.01}  # fmt: skip
+    row.update(fields)
+    return row

@@ -48,8 +48,9 @@ def shipped_run(tiny_models, tmp_path_factory):
                 path.write_text(yaml.safe_dump(campaign, sort_keys=False, allow_unicode=True))
             out = folder / "run"
             trials = str(TRIALS.get(name, 4))
+            tiny = ["--models", str(models["ga"].path.parent)] if name == "huang_circular" else []
             result = CliRunner().invoke(
-                app, ["run", "campaign", str(path), "--trials", trials, "--out", str(out), "--jobs", "2"]
+                app, ["run", "campaign", str(path), "--trials", trials, "--out", str(out), "--jobs", "2", *tiny]
             )
             assert result.exit_code == 0, result.output
             runs[name] = out

@@ -2,19 +2,21 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
 
 from pih.errors import InputError
 from pih.store import RunDirectory
+from tests.conftest import contract_row
 
 
 def test_rows_round_trip_and_truncated_tail_is_repaired(tmp_path: Path) -> None:
     run = RunDirectory(tmp_path / "run")
     run.path.mkdir()
-    run.append({"trial": 0, "strategy": "a", "time_s": 0.1 + 0.2})
-    run.append({"trial": 1, "strategy": "a", "time_s": 1e-300})
+    run.append(contract_row(0, "a", time_s=0.1 + 0.2))
+    run.append(contract_row(1, "a", time_s=1e-300))
     with run.trials_path.open("a") as handle:
         handle.write('{"trial": 2, "strategy": "a \\"fast\\"", "fin')  # a kill in the middle of a write
     rows, cut = run.read_rows()
@@ -45,7 +47,8 @@ def test_artifacts_go_to_their_folder_and_nowhere_else(tmp_path: Path) -> None:
 
 def test_corrupt_middle_line_is_an_input_error_and_nothing_changes(tmp_path: Path) -> None:
     run = RunDirectory(tmp_path)
-    run.trials_path.write_text('{"trial": 0, "strategy": "a"}\nnot json\n{"trial": 1, "strategy": "a"}\n')
+    good = [json.dumps(contract_row(i, "a")) for i in (0, 1)]
+    run.trials_path.write_text(f"{good[0]}\nnot json\n{good[1]}\n")
     before = run.trials_path.read_bytes()
     with pytest.raises(InputError, match=r"trials.jsonl:2: corrupt trial row.*delete line 2 \(sed -i '2d' .*--resume"):
         run.read_rows(repair=True)

@@ -89,7 +89,7 @@ def test_strategy_notes_survive_a_budget_stop(tiny_models, write_campaign) -> No
     data = small_campaign(trials=1, reference=None, scenario="keyed_60mm", strategies=[strategy],
                           initial_error={"position": {"kind": "uniform_disc", "radius_mm": 0.6}},
                           limits={"time_budget_s": 0.8})  # fmt: skip
-    row = run_trial(plan(load_campaign(write_campaign(data)))[0]).row
+    row = run_trial(plan(load_campaign(write_campaign(data), models=models["ga"].path.parent))[0]).row
     assert "time budget" in row["reason"] and not row["success"]
     assert row["classifications"] >= 1 and len(row["predicted"]) == row["classifications"]
 

@@ -12,21 +12,30 @@ limits:
   time_budget_s: 30.0            # as campaigns/huang_circular.yaml
 strategies:
   - from: pv_ga_svm
-    params: {classifier: regression/ga_svm.joblib}
+    params: {classifier: regression/ga_svm.skops}
   - spiral_60mm
 
 # Written by `pih check --bless`; bless again after a deliberate change rather than editing the bands.
 expect:
   blessed:
-    run: /tmp/regrun/ref_keyed
-    date: '2026-12-15T06:48:29+00:00'
+    run: /tmp/ref-regression_keyed
+    date: '2026-12-21T13:52:35+00:00'
     trials: 20
     seed: 102
-    campaign_hash: 2907c9f2b2ca01fbe11ca3169d5eccc8ba48825b738fc5f0936b7d6a3b1bf1da
-    code: {version: 0.1.0, commit: 4784443337a3e907387004fefea74f84dcf906ba, dirty: true, source_sha256: 53fa6c40362bb1eda9045d12b0a65ee7ff693e7942a750442f1ddd9f11adf3ce}
+    campaign_hash: cf65f5b1c7fd982df774df50c2aaf6e19b1a4780192c3d20859feb40eac04928
+    code: {version: 0.1.0, commit: 15470f9c30aaf6246d720b12047e943b019e2761, dirty: true, source_sha256: bd481650949bbfe2dc89a8b5eb23cdcd7151c770e9c39641fb65ab134b23c23a}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
-    models: {'models:regression/ga_svm.joblib': 88705dbba268d29c3602034eeea2f9b9ded35fcdcdc88f74a495bfe28ff162e1}
+    models: {'models:regression/ga_svm.skops': 03298e6e011eb348a5e5cb819a7428a5c4711b7d9a7cf2258c0066f30b1a8006}
     rows: regression_keyed.reference.jsonl
+    rows_sha256: 7ce478d846758be9f7288f4a2042e659b193cdf97303798d4199a7071426b40d
+    float_identity:
+      blas: scipy-openblas 0.3.31.188.0 SkylakeX
+      cpu: AuthenticAMD family 25 model 17 AMD EPYC
+      flags: [avx, avx2, avx512_bf16, avx512_bitalg, avx512_vbmi2, avx512_vnni, avx512_vpopcntdq, avx512bw, avx512cd, avx512dq,
+        avx512f, avx512ifma, avx512vbmi, avx512vl, bmi2, f16c, fma, sse4_1, sse4_2]
+      hash: 0dec912166d52e04
+      libc: glibc 2.36
+      machine: x86_64
     confidence: 0.99
   arms:
     Position vector (GA-SVM):

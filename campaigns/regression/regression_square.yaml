@@ -18,15 +18,24 @@ strategies:
 # Written by `pih check --bless`; bless again after a deliberate change rather than editing the bands.
 expect:
   blessed:
-    run: /tmp/regrun/ref_square
-    date: '2026-12-15T06:48:46+00:00'
+    run: /tmp/ref-regression_square
+    date: '2026-12-21T13:53:01+00:00'
     trials: 6
     seed: 103
     campaign_hash: 496ce7df320d9f103fb9999541603a2719806733facfbf44998d3420371e75f8
-    code: {version: 0.1.0, commit: 4784443337a3e907387004fefea74f84dcf906ba, dirty: true, source_sha256: 53fa6c40362bb1eda9045d12b0a65ee7ff693e7942a750442f1ddd9f11adf3ce}
+    code: {version: 0.1.0, commit: 15470f9c30aaf6246d720b12047e943b019e2761, dirty: true, source_sha256: bd481650949bbfe2dc89a8b5eb23cdcd7151c770e9c39641fb65ab134b23c23a}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_square.reference.jsonl
+    rows_sha256: 651de991db071e1b29794c04a82d33f83f96b8f532b880bb8f071c3b44d53ee6
+    float_identity:
+      blas: scipy-openblas 0.3.31.188.0 SkylakeX
+      cpu: AuthenticAMD family 25 model 17 AMD EPYC
+      flags: [avx, avx2, avx512_bf16, avx512_bitalg, avx512_vbmi2, avx512_vnni, avx512_vpopcntdq, avx512bw, avx512cd, avx512dq,
+        avx512f, avx512ifma, avx512vbmi, avx512vl, bmi2, f16c, fma, sse4_1, sse4_2]
+      hash: 0dec912166d52e04
+      libc: glibc 2.36
+      machine: x86_64
     confidence: 0.99
   arms:
     Dual monocular vision (morphology):

@@ -4,7 +4,7 @@
 name: position_vector
 label: Position vector (PSO-SVM)
 params:
-  classifier: huang_circular/pso_svm.joblib   # in the models folder; written by: pih train configs/training/huang_circular.yaml
+  classifier: huang_circular/pso_svm.skops   # in the models folder; written by: pih train configs/training/huang_circular.yaml
   drop_mm: 0.2             # hole detected by the axial drop, as for the spiral
   max_classifications: 40  # not stated: ~10x the steps a 0.6 mm start needs; then the trial fails
   insert_timeout_s: 2.0

@@ -1,5 +1,5 @@
 # Deviation-domain classifiers of the keyed-peg paper (000, III-A.3), trained on simulated F/T samples.
-# `pih train configs/training/huang_circular.yaml` writes models/huang_circular/{ga,pso,grid}_svm.joblib.
+# `pih train configs/training/huang_circular.yaml` writes models/huang_circular/{ga,pso,grid}_svm.skops.
 name: huang_circular
 description: RBF-SVM deviation-domain classifiers for the 60 mm keyed peg, tuned by GA, PSO and grid search.
 seed: 2023

@@ -1,7 +1,7 @@
 # A small GA-tuned classifier for campaigns/regression/ (CI): the keyed-peg paper's set-up (as huang_circular.yaml)
 # at a twelfth of its samples, so CI trains it in seconds. Not a reproduction of paper 000: for that, train
 # configs/training/huang_circular.yaml.
-# `pih train configs/training/regression.yaml` writes models/regression/ga_svm.joblib.
+# `pih train configs/training/regression.yaml` writes models/regression/ga_svm.skops.
 name: regression
 description: Small RBF-SVM deviation-domain classifier (GA-tuned) for the CI regression campaigns.
 seed: 2023

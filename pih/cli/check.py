@@ -1,14 +1,17 @@
 """`pih check`: run a campaign (or read a finished run) and hold it to the campaign's `expect:` block.
 
-`pih check CAMPAIGN` runs it and checks it; `pih check RUN_DIR` checks a finished run; `pih check FOLDER`
-checks every campaign in a folder (all are validated before any runs). `pih check --bless RUN_DIR` writes the
-`expect:` block from a reference run. Exit 0 when every expectation holds, 1 with a table of what fell
-outside, 2 for bad input (nothing written).
+`pih check CAMPAIGN` runs it (writing the run's report beside its rows) and checks it; `pih check RUN_DIR`
+checks a finished run; `pih check FOLDER` checks every campaign in a folder (all are validated before any runs;
+dot-files are skipped). `pih check --bless RUN_DIR` writes the `expect:` block from a reference run, and its
+rows beside the campaign: the rows file first, then the campaign naming it by its SHA-256, each in one atomic
+step, so a kill leaves the old pair or a mismatch that `pih check` refuses (exit 2) until the campaign is
+blessed again. Exit 0 when every expectation holds, 1 with a table of what fell outside, 2 for bad input
+(nothing written).
 """
 
 from __future__ import annotations
 
-import json
+import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
@@ -21,9 +24,11 @@ from pih.cli.common import (
     ExecutorOption,
     JobsOption,
     ModelsOption,
+    TrustPicklesOption,
     exit_codes,
     stderr,
     stdout,
+    trust_pickles,
 )
 
 if TYPE_CHECKING:
@@ -35,7 +40,8 @@ if TYPE_CHECKING:
 
 @dataclass
 class Target:
-    """One campaign to check: its file, its spec, and the run that answers (None: run it now, into `out`)."""
+    """One campaign to check: its file, its spec, and the run that answers (None: run it now, into `out`), and
+    its blessed reference rows (None: not blessed)."""
 
     path: Path
     spec: CampaignSpec
@@ -43,6 +49,7 @@ class Target:
     out: Path | None = None
     configs: Path | None = None
     models: Path | None = None
+    reference: list[Row] | None = None
 
 
 @exit_codes
@@ -67,20 +74,23 @@ def check(
     ] = None,
     configs: ConfigsOption = None,
     models: ModelsOption = None,
+    pickles: TrustPicklesOption = False,
 ) -> None:
-    """Check a campaign's run against its expect: block (bands and paired comparisons; exact rows when the code,
-    seed and libraries are the blessed reference's).
+    """Check a campaign's run against its expect: block: bands and comparisons; exact rows when the code, seed,
+    libraries and machine floating point are the blessed reference's, else paired tests against its rows.
 
     Exit 0 when every expectation holds, 1 when one falls outside (a table says which), 2 for bad input.
+    A campaign that ran here gets its report (summary.csv, report.md, figures) in its run directory.
 
     \b
-    Examples:
-    pih check campaigns/regression/ --junit check.xml
-    pih check results/quickstart/20261214-101500-1a2b3c4d
-    pih check --bless results/regression_spiral/20261215-093000-1a2b3c4d
+    Examples (from the repository root, in this order):
+    pih check campaigns/regression/ --out results/ci --junit check.xml
+    pih check results/ci/regression_layered
+    pih check --bless results/ci/regression_layered
     """
     from pih.errors import CheckFailed, InputError
 
+    trust_pickles(pickles)  # before any campaign's models are checked and any worker starts
     if bless:
         if out is not None or junit is not None:
             raise InputError("--bless writes the campaign's expect: block; --out and --junit do not apply to it")
@@ -97,8 +107,11 @@ def check(
     results: list[CheckResult] = []
     run_dirs = []
     for item in targets:
-        run_dir = item.run_dir or run_target(item, jobs=jobs or default_jobs(), executor=executor, options=options,
-                                             configs=configs, models=models)  # fmt: skip
+        run_dir = item.run_dir
+        if run_dir is None:
+            run_dir = run_target(item, jobs=jobs or default_jobs(), executor=executor, options=options,
+                                 configs=configs, models=models)  # fmt: skip
+            write_report(run_dir)
         found, mode = judge(item, run_dir)
         print_results(item.spec.name, mode, found)
         blessed = item.spec.expect.blessed if item.spec.expect else None
@@ -137,11 +150,12 @@ def resolve_targets(
     if target.is_dir() and (target / MANIFEST).exists():
         directory = RunDirectory(target)
         path = campaign_file_of(directory, campaign)
-        return [Target(path, load_expecting(path, configs=configs, models=models), directory, None, configs, models)]
+        spec = load_expecting(path, configs=configs, models=models)
+        return [Target(path, spec, directory, None, configs, models, reference_of(path, spec))]
     if campaign is not None:
         raise InputError(f"--campaign {campaign}: only for checking a run directory; {target} is not one")
     if target.is_dir():
-        files = sorted(p for p in target.iterdir() if p.suffix in (".yaml", ".yml") and p.is_file())
+        files = campaign_files(target)
         if not files:
             raise InputError(f"{target}: no campaign files (*.yaml) in this folder, and no {MANIFEST}")
         specs = [load_expecting(p, configs=configs, models=models) for p in files]
@@ -149,7 +163,7 @@ def resolve_targets(
         if len(set(names)) != len(names):
             raise InputError(f"{target}: two campaigns share a name ({', '.join(sorted(names))})")
         targets = [
-            Target(p, s, None, out / s.name if out else None, configs, models)
+            Target(p, s, None, out / s.name if out else None, configs, models, reference_of(p, s))
             for p, s in zip(files, specs, strict=True)
         ]
         for item in targets:
@@ -157,7 +171,16 @@ def resolve_targets(
         return targets
     path = find_campaign(target, configs=configs)
     refuse_used(out)
-    return [Target(path, load_expecting(path, configs=configs, models=models), None, out, configs, models)]
+    spec = load_expecting(path, configs=configs, models=models)
+    return [Target(path, spec, None, out, configs, models, reference_of(path, spec))]
+
+
+def campaign_files(folder: Path) -> list[Path]:
+    """The campaign files of a folder: its *.yaml and *.yml, dot-files left out (a temporary a kill left behind,
+    an editor's swap copy)."""
+    return sorted(
+        p for p in folder.iterdir() if p.suffix in (".yaml", ".yml") and not p.name.startswith(".") and p.is_file()
+    )
 
 
 def refuse_used(out: Path | None) -> None:
@@ -181,10 +204,40 @@ def load_expecting(path: Path, *, configs: Path | None, models: Path | None) -> 
         )
     if spec.expect.blessed is not None and not (path.parent / spec.expect.blessed.rows).is_file():
         raise InputError(
-            f"{path}: expect.blessed.rows names {spec.expect.blessed.rows!r}, which is not beside it; "
-            "bless the campaign again"
+            f"{path}: expect.blessed.rows names {spec.expect.blessed.rows!r}, which is not beside it; {BLESS_AGAIN}"
         )
     return spec
+
+
+BLESS_AGAIN = "bless the campaign again: pih check --bless RUN_DIR"
+
+
+def reference_of(path: Path, spec: CampaignSpec) -> list[Row] | None:
+    """The blessed reference rows of the campaign at `path` (None when it is not blessed), read before anything
+    runs: a file whose SHA-256 is not the one `blessed:` records, or that is empty, cut short or corrupt, is bad
+    input (exit 2) saying to bless again."""
+    from pih.errors import InputError
+
+    blessed = spec.expect.blessed if spec.expect else None
+    if blessed is None:
+        return None
+    rows_path = path.parent / blessed.rows
+    rows = read_reference_rows(rows_path)
+    if blessed.rows_sha256 is None:
+        raise InputError(
+            f"{path}: expect.blessed records no rows_sha256 for {rows_path.name} (blessed before pih recorded it), "
+            f"so its reference rows cannot be told from another blessing's; {BLESS_AGAIN}"
+        )
+    from pih.report.expectations import rows_sha256
+
+    digest = rows_sha256(rows_path.read_bytes())
+    if digest != blessed.rows_sha256:
+        raise InputError(
+            f"{rows_path}: its SHA-256 {digest[:12]}… differs from the {blessed.rows_sha256[:12]}… that {path}'s "
+            f"expect.blessed records: the pair is not one blessing (a bless cut short, or one file edited by "
+            f"hand); {BLESS_AGAIN}"
+        )
+    return rows
 
 
 def campaign_file_of(directory: RunDirectory, campaign: Path | None) -> Path:
@@ -231,6 +284,8 @@ def run_target(
         where = "".join(f" --{k} {v}" for k, v in [("executor", executor), *(options or {}).items()] if v)
         again = (f"Finish it with:\n  pih run campaign {item.path} --out {run_dir.path} --resume{where}\n"
                  f"then check it with:\n  pih check {run_dir.path}")  # fmt: skip
+        if isinstance(exc, ExecutorFailed) and not exc.resumable:  # it never started: nothing to resume
+            raise
         if isinstance(exc, ExecutorFailed):
             raise ExecutorFailed(f"{exc}. {again}") from None
         typer.echo(f"interrupted: {exc}. {again}", err=True)
@@ -240,23 +295,36 @@ def run_target(
     return run_dir
 
 
+EXACT_MODE = "exact (code, seed, libraries and machine floating point as blessed)"
+
+
 def judge(item: Target, run_dir: RunDirectory) -> tuple[list[CheckResult], str]:
-    """The run's results against the campaign's expectations, and which mode decided (exact or bands)."""
-    from pih.report.expectations import check_run, exact_mode_blocker, exact_result
+    """The run's results against the campaign's expectations, and which mode decided: exact (the reference's
+    rows field for field), or bands with paired tests against the reference rows, or bands alone."""
+    from pih.report.expectations import check_run, exact_mode_blocker, exact_result, reference_paired_results
     from pih.report.view import RunView
 
     manifest, rows = finished_run(run_dir, item.path)
     refuse_other_campaign(item, manifest, run_dir)
     expect = item.spec.expect
     assert expect is not None
-    results = check_run(RunView(manifest, rows), expect)
-    if expect.blessed is None:
-        return results, "bands (no blessed reference)"
+    reference = item.reference
+    if expect.blessed is None or reference is None:
+        return check_run(RunView(manifest, rows), expect), "bands (no blessed reference)"
+    results = check_run(RunView(manifest, rows), expect, reference=RunView(manifest, reference))
     blocker = exact_mode_blocker(manifest, expect.blessed)
-    if blocker is not None:
-        return results, f"bands ({blocker})"
-    reference = read_reference_rows(item.path.parent / expect.blessed.rows)
-    return [exact_result(item.spec.name, rows, reference), *results], "exact (code, seed and libraries as blessed)"
+    if blocker is None:
+        return [exact_result(item.spec.name, rows, reference), *results], EXACT_MODE
+    paired = reference_paired_results(item.spec.name, rows, reference, expect, confidence=expect.blessed.confidence)
+    return [*results, *paired], f"bands and paired tests: {blocker}"
+
+
+def write_report(run_dir: RunDirectory) -> None:
+    """The report `pih report RUN_DIR` writes (summary.csv, report.md, figures), into a run `pih check` made."""
+    from pih.report.build import build_report
+
+    build_report(run_dir)
+    stderr.print(f"report: {run_dir.path / 'report.md'}")
 
 
 def finished_run(run_dir: RunDirectory, campaign: Path) -> tuple[dict, list[Row]]:
@@ -277,10 +345,10 @@ def finished_run(run_dir: RunDirectory, campaign: Path) -> tuple[dict, list[Row]
 def refuse_other_campaign(item: Target, manifest: dict, run_dir: RunDirectory, *, same_seed: bool = False) -> None:
     """A run is checked only against the campaign it ran (any seed, unless `same_seed`; its size must match,
     since the bands are for a rerun of the same size): InputError listing what differs."""
+    from pih.config import changed_keys
     from pih.errors import InputError
     from pih.load import project_of
     from pih.report.expectations import portable_campaign
-    from pih.run.runner import changed_keys
 
     ours = portable_campaign(manifest.get("campaign", {}), (manifest.get("paths") or {}).get("models"))
     project = project_of(item.path, configs=item.configs, models=item.models)
@@ -296,22 +364,17 @@ def refuse_other_campaign(item: Target, manifest: dict, run_dir: RunDirectory, *
 
 
 def read_reference_rows(path: Path) -> list[Row]:
-    """The blessed reference rows (JSON lines); a missing or corrupt file is bad input naming the line."""
+    """The blessed reference rows (strict JSON lines, as `pih.store.parse_rows` reads a run's); a missing, empty,
+    cut-short or corrupt file is bad input naming the line."""
     from pih.errors import InputError
+    from pih.store import parse_rows
 
     if not path.is_file():
-        raise InputError(f"{path}: the blessed reference rows are missing; bless the campaign again")
-    rows = []
-    for number, line in enumerate(path.read_text().splitlines(), start=1):
-        if not line.strip():
-            continue
-        try:
-            row = json.loads(line)
-        except json.JSONDecodeError as exc:
-            raise InputError(f"{path}:{number}: corrupt reference row ({exc}); bless the campaign again") from None
-        if not isinstance(row, dict) or not {"trial", "strategy"} <= row.keys():
-            raise InputError(f"{path}:{number}: a reference row needs 'trial' and 'strategy'")
-        rows.append(row)
+        raise InputError(f"{path}: the blessed reference rows are missing; {BLESS_AGAIN}")
+    rows, _ = parse_rows(path.read_bytes(), path, fix=lambda number: f"A corrupt reference: {BLESS_AGAIN}",
+                         allow_cut=False)  # fmt: skip
+    if not rows:
+        raise InputError(f"{path}: the blessed reference rows file is empty, a corrupt reference; {BLESS_AGAIN}")
     return rows
 
 
@@ -321,10 +384,12 @@ def print_results(name: str, mode: str, results: list[CheckResult]) -> None:
     from rich.text import Text
 
     table = Table(title=f"{name}: {mode}", title_justify="left")
-    for column in ("check", "value", "expected", "result"):
+    detects = any(r.detects for r in results)
+    for column in ("check", "value", "expected", *(["smallest change it detects"] if detects else []), "result"):
         table.add_column(column, overflow="fold")
     for r in results:
-        table.add_row(Text(r.name), Text(r.value), Text(r.expected), Text("pass" if r.passed else "FAIL"))
+        cells = [r.name, r.value, r.expected, *([r.detects or "–"] if detects else []), "pass" if r.passed else "FAIL"]
+        table.add_row(*(Text(c) for c in cells))
     stdout.print(table)
     for r in results:
         if not r.passed:
@@ -333,15 +398,18 @@ def print_results(name: str, mode: str, results: list[CheckResult]) -> None:
 
 
 def bless_run(target: Path, *, campaign: Path | None, configs: Path | None, models: Path | None) -> None:
-    """Write the campaign's `expect:` block (and its reference rows beside it) from the finished run `target`."""
-    import os
+    """Write the campaign's `expect:` block (and its reference rows beside it) from the finished run `target`.
 
-    from pih.config.editing import with_expect_block, write_atomically
+    Temporaries a bless cut short left behind are removed first. The rows file is written first, then the
+    campaign (validated as a dot-file beside it, then renamed over it), each in one atomic step: a kill before
+    the second step leaves the old campaign naming the new rows by another SHA-256, which `pih check` refuses
+    (exit 2) until the campaign is blessed again."""
+    from pih.config.editing import temporary_of, with_expect_block, write_atomically
     from pih.config.expect import ExpectSpec
     from pih.errors import InputError
     from pih.load import load_campaign
     from pih.report.bless import blessed_expect
-    from pih.report.expectations import check_run, reference_rows_text
+    from pih.report.expectations import check_run, reference_rows_text, rows_sha256
     from pih.report.view import RunView
     from pih.store import MANIFEST, RunDirectory
 
@@ -357,22 +425,28 @@ def bless_run(target: Path, *, campaign: Path | None, configs: Path | None, mode
     if len(rows) != expected:
         raise InputError(f"--bless {target}: {len(rows)} rows, the campaign makes {expected}")
     rows_file = f"{path.stem}.reference.jsonl"
+    rows_path = path.with_name(rows_file)
+    trial_file = path.with_name(f".{path.stem}.blessing.yaml")
+    for leftover in (trial_file, temporary_of(path), temporary_of(rows_path)):
+        if leftover.exists():
+            leftover.unlink()
+            stderr.print(f"removed {leftover}, left behind by a bless cut short")
+    rows_text = reference_rows_text(rows)
     comparisons = list(spec.expect.comparisons) if spec.expect else []
     block = blessed_expect(RunView(manifest, rows), run=str(directory.path), rows_file=rows_file,
-                           comparisons=comparisons)  # fmt: skip
+                           rows_sha256=rows_sha256(rows_text.encode()), comparisons=comparisons)  # fmt: skip
     expect = ExpectSpec.model_validate(block)
-    text = with_expect_block(path.read_text(), block)
-    trial_file = path.with_name(f".{path.stem}.blessing.yaml")
+    text = with_expect_block(path.read_text(encoding="utf-8"), block)
     try:
-        trial_file.write_text(text)
+        trial_file.write_text(text, encoding="utf-8")
         load_campaign(trial_file, configs=configs, models=models)  # the written file must load as it stands
-        write_atomically(path.with_name(rows_file), reference_rows_text(rows))
-        os.replace(trial_file, path)
+        write_atomically(rows_path, rows_text)
+        install_campaign(trial_file, path)
     finally:
         trial_file.unlink(missing_ok=True)
     results = check_run(RunView(manifest, rows), expect)
     print_results(spec.name, "blessed from this run", results)
-    stderr.print(f"wrote {path} (expect: {expect.count()} checks) and {path.with_name(rows_file)}")
+    stderr.print(f"wrote {rows_path} and {path} (expect: {expect.count()} checks)")
     failed = [r.name for r in results if not r.passed]
     if failed:
         stderr.print(
@@ -380,3 +454,10 @@ def bless_run(target: Path, *, campaign: Path | None, configs: Path | None, mode
             "fail the same way until the claim or the strategy changes"
         )
     typer.echo(str(path))
+
+
+def install_campaign(written: Path, path: Path) -> None:
+    """The second write of a bless: the validated campaign file renamed over the old one (one atomic step)."""
+    with written.open("rb") as handle:
+        os.fsync(handle.fileno())
+    os.replace(written, path)

@@ -5,12 +5,25 @@ from __future__ import annotations
 from typing import Annotated
 
 import typer
+import typer.core
 
 import pih
 from pih.cli import bench, check, compare, listing, report, run, schema, train, validate
 from pih.cli.common import ClickStyleCommand
 
+# `pih --help` lists the commands in the order a user meets them: run, look at, check, then the tools around.
+WORKFLOW = ("run", "report", "check", "compare", "validate", "list", "train", "bench", "schema")
+
+
+class WorkflowGroup(typer.core.TyperGroup):
+    """The top-level command group, listing its commands in WORKFLOW order (others after, by name)."""
+
+    def list_commands(self, ctx: typer.Context) -> list[str]:
+        return sorted(self.commands, key=lambda n: (WORKFLOW.index(n) if n in WORKFLOW else len(WORKFLOW), n))
+
+
 app = typer.Typer(
+    cls=WorkflowGroup,
     name="pih",
     help=(
         "Run peg-in-hole search strategies through randomized MuJoCo campaigns and compare them with the papers.\n\n"

@@ -29,10 +29,20 @@ def _folder_option(flag: str, help_text: str) -> Any:
     return Annotated[Path | None, typer.Option(flag, metavar="DIR", help=help_text)]
 
 
-ConfigsOption = _folder_option(
+def _configs_option(above: str) -> Any:
+    return _folder_option(
+        "--configs",
+        f"The configs/ folder fragments come from (default: $PIH_CONFIGS, else the nearest configs/ above {above}, "
+        "else the shipped one).",
+    )
+
+
+ConfigsOption = _configs_option("the campaign file")
+TrainingConfigsOption = _configs_option("the training file")
+ListConfigsOption = _folder_option(
     "--configs",
-    "The configs/ folder fragments come from (default: $PIH_CONFIGS, else the nearest configs/ above "
-    "the campaign file, else the shipped one).",
+    "The configs/ folder to list (default: $PIH_CONFIGS, else the project the current directory is in, else the "
+    "shipped one).",
 )
 JobsOption = Annotated[int, typer.Option(min=0, metavar="INTEGER", help="Worker processes; 0 means all cores.")]
 ExecutorOption = Annotated[
@@ -43,13 +53,40 @@ AddressOption = Annotated[
     typer.Option(
         metavar="URL",
         help="With --executor dask: the scheduler of a running cluster (tcp://HOST:8786), whose workers run "
-        "the trials (--jobs is then unused); without it, a LocalCluster of --jobs workers.",
+        "the trials (--jobs is then unused); tls://HOST:8786 connects with the TLS settings of the dask config "
+        "(docs/cluster.md); without it, a LocalCluster of --jobs workers.",
     ),
 ]
 ModelsOption = _folder_option(
     "--models",
     "The folder model files are named in (default: $PIH_MODELS, else the project's models/).",
 )
+TrustPicklesOption = Annotated[
+    bool,
+    typer.Option(
+        "--trust-pickles",
+        help="Load old .joblib model files, which are pickles and run whatever code they hold: only for files "
+        "you made or trust (retrain with `pih train` for .skops files). Sets $PIH_TRUST_PICKLES=1 for the "
+        "worker processes; a remote Dask worker needs it set itself.",
+    ),
+]
+
+
+def trust_pickles(trusted: bool) -> None:
+    """With --trust-pickles: warn, and let this process and every worker it starts load pickled model files
+    (through the environment, which the process pool's fork server and a LocalCluster's workers inherit; call
+    this before anything starts them)."""
+    if not trusted:
+        return
+    import os
+
+    from pih.learn.artifact import TRUST_PICKLES_ENV
+
+    os.environ[TRUST_PICKLES_ENV] = "1"
+    stderr.print(
+        "warning: --trust-pickles: .joblib model files are pickles, which run whatever code they hold when "
+        "loaded; pass it only for files you made or trust"
+    )
 
 
 class ClickStyleCommand(TyperCommand):

@@ -22,7 +22,9 @@ def compare(
 
     Reads only the two run directories: no MuJoCo is loaded.
 
-    Example: pih compare results/quickstart/20261214-101500-1a2b3c4d results/quickstart/20261215-093000-5e6f7a8b
+    \b
+    Example (two run directories `pih run campaign quickstart` printed):
+    pih compare results/quickstart/20261214-101500-1a2b3c4d results/quickstart/20261215-093000-5e6f7a8b
     """
     from pih.errors import InputError
     from pih.report.compare import compare_runs, comparison_frame, comparison_markdown
@@ -37,6 +39,12 @@ def compare(
             typer.echo(f"warning: {directory.trials_path}: the last line is cut short; it is left out", err=True)
         views.append(RunView(directory.read_manifest(), rows))
     result = compare_runs(*views)
+    if result.campaign_changes:  # said first, whatever the format: the reader must know what is being compared
+        shown = "; ".join(result.campaign_changes[:6]) + (" ..." if len(result.campaign_changes) > 6 else "")
+        typer.echo(f"note: the two runs' campaigns differ besides the seed: {shown}", err=True)
+    for name, status in result.unfinished.items():
+        run = run_a if name == "A" else run_b
+        typer.echo(f"warning: {run} is not finished (status {status}); compared on its rows so far", err=True)
     if not any(arm.paired for arm in result.arms):
         raise InputError(
             f"{run_a} and {run_b} share no trial with the same start (arms in common: "

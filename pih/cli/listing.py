@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from pih.cli.common import ConfigsOption, exit_codes
+from pih.cli.common import ListConfigsOption, exit_codes
 
 
 class Kind(StrEnum):
@@ -20,7 +20,7 @@ class Kind(StrEnum):
 @exit_codes
 def list_items(
     kind: Annotated[Kind, typer.Argument(metavar="KIND", help="strategies, scenarios or campaigns.")],
-    configs: ConfigsOption = None,
+    configs: ListConfigsOption = None,
 ) -> None:
     """List registered strategies (with their parameters), scenario fragments, or campaign files.
 

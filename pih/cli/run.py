@@ -15,9 +15,11 @@ from pih.cli.common import (
     ExecutorOption,
     JobsOption,
     ModelsOption,
+    TrustPicklesOption,
     exit_codes,
     print_summary,
     stderr,
+    trust_pickles,
 )
 
 app = typer.Typer(
@@ -50,16 +52,18 @@ def campaign(
     ] = None,
     configs: ConfigsOption = None,
     models: ModelsOption = None,
+    pickles: TrustPicklesOption = False,
 ) -> None:
     """Run every trial of a campaign for every strategy, write the run directory, print the table.
 
     The last line of stdout is the run directory. Ctrl-C stops cleanly; --resume finishes the run. A lost
-    cluster (--executor dask) exits 1 and leaves the run to --resume too.
+    cluster (--executor dask) exits 1 and leaves the run to --resume too. On a running Dask cluster, add
+    --address tcp://HOST:8786 (or tls://, README "Running a campaign on a cluster").
 
     \b
     Examples:
-    pih run campaign campaigns/spiral_60mm.yaml --jobs 2
-    pih run campaign campaigns/spiral_60mm.yaml --executor dask --address tcp://10.0.0.5:8786
+    pih run campaign quickstart --jobs 2
+    pih run campaign quickstart --executor dask --jobs 2
     """
     from pih.cli.launch import default_run_dir, new_run_files
     from pih.cli.progress import TrialProgress
@@ -77,6 +81,7 @@ def campaign(
         raise InputError("--resume needs --out RUN_DIR: the run directory to finish")
     if address is not None and executor is None:
         raise InputError(f"--address {address}: names a cluster's scheduler; it needs --executor dask")
+    trust_pickles(pickles)  # before the campaign's models are checked and any worker starts
     spec = load_campaign(path, trials=trials, seed=seed, configs=configs, models=models)
     selected = select_strategies(spec, strategy)
     run_dir = RunDirectory(out or default_run_dir(spec))
@@ -111,6 +116,8 @@ def campaign(
             + (f" --executor {executor}" if executor else "")
             + (f" --address {address}" if address else "")
         )
+        if isinstance(exc, ExecutorFailed) and not exc.resumable:  # it never started: nothing to resume
+            raise
         if isinstance(exc, ExecutorFailed):  # exit 1 (common.exit_codes): the machinery failed, not the input
             raise ExecutorFailed(f"{exc}. Resume with:\n  {again}") from None
         typer.echo(f"interrupted: {exc}. Resume with:\n  {again}", err=True)
@@ -130,7 +137,10 @@ def trial(
     run_dir: Annotated[Path, typer.Argument(metavar="RUN_DIR", help="A run directory written by `pih run campaign`.")],
     index: Annotated[int, typer.Option("--trial", min=0, metavar="INTEGER", help="Trial index inside the campaign.")],
     strategy: Annotated[str, typer.Option(metavar="LABEL", help="Strategy label (or name) of the row to replay.")],
-    trace: Annotated[bool, typer.Option("--trace", help="Save the time series to RUN_DIR/traces/.")] = False,
+    trace: Annotated[
+        bool, typer.Option("--trace", help="Save the time series to RUN_DIR/traces/ (`pih report RUN_DIR` draws it).")
+    ] = False,
+    pickles: TrustPicklesOption = False,
 ) -> None:
     """Replay one trial of a run directory from its manifest and check it reproduces the recorded row.
 
@@ -147,6 +157,7 @@ def trial(
     from pih.store import RunDirectory
     from pih.trial import run_trial
 
+    trust_pickles(pickles)
     directory = RunDirectory(run_dir)
     spec = campaign_from_manifest(directory.read_manifest(), source=str(directory.manifest_path))
     if index >= spec.trials:
@@ -156,11 +167,13 @@ def trial(
         labels = ", ".join(repr(t.strategy.label) for t in tasks)
         raise InputError(f"--strategy {strategy!r} names {len(tasks)} arms of this run; give one label: {labels}")
     task = tasks[0]
+    recorded, _ = directory.read_rows()  # a corrupt run is refused before anything replays
     result = run_trial(task, trace=trace)
     typer.echo(json.dumps(result.row, indent=2, sort_keys=True))
     for artifact in result.artifacts:
         typer.echo(f"{artifact.folder[:-1]}: {directory.write_artifact(artifact)}", err=True)
-    recorded, _ = directory.read_rows()
+    if result.artifacts:
+        typer.echo(f"pih report {directory.path} draws it with the run's figures (trial-{index}-...png)", err=True)
     match = [r for r in recorded if r["trial"] == index and r["strategy"] == task.strategy.label]
     if not match:
         typer.echo("no recorded row for this trial to compare with", err=True)

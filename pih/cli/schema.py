@@ -22,8 +22,10 @@ def schema(
     It comes from the campaign models, fragment references included (`scenario: round_60mm`, `{from: name,
     ...}`); a strategy's params and other plugin keys are left free-form (`pih validate` checks those).
 
-    Example: pih schema --out pih-campaign.schema.json, then put
-    `# yaml-language-server: $schema=pih-campaign.schema.json` on a campaign's first line.
+    \b
+    Example (then put the comment line on a campaign's first line):
+    pih schema --out pih-campaign.schema.json
+    # yaml-language-server: $schema=pih-campaign.schema.json
     """
     import json
 

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from pih.cli.common import ConfigsOption, ModelsOption, exit_codes, stderr, stdout
+from pih.cli.common import ModelsOption, TrainingConfigsOption, exit_codes, stderr, stdout
 
 STAGES = {
     "samples": "F/T samples",
@@ -39,27 +39,33 @@ def train(
         ),
     ] = None,
     jobs: Annotated[int, typer.Option(min=0, metavar="INTEGER", help="Worker processes; 0 means all cores.")] = 0,
-    configs: ConfigsOption = None,
+    configs: TrainingConfigsOption = None,
     models: ModelsOption = None,
 ) -> None:
     """Train what a training file describes: the F/T dataset and the GA-, PSO- and grid-tuned SVM classifiers
     (paper 000, circular stage), or, with `kind: segmentation`, rendered frames and the segmentation net
     (square stage; needs the vision extra).
 
-    Deterministic from the file's seed. Writes dataset.csv and <method>_svm.joblib with a .json card each (and,
+    Deterministic from the file's seed. Writes dataset.csv and <method>_svm.skops with a .json card each (and,
     if the file asks, cv_surface.png: the CV accuracy over (C, g) with each search's optimum), or segnet.eqx and
     its card, into the file's `out` folder inside the models folder (--models, $PIH_MODELS,
     else the project's models/).
 
-    Example: pih train configs/training/huang_circular.yaml
+    Paper 000's classifiers: configs/training/huang_circular.yaml (8-11 min on 2 cores); its segmentation net:
+    configs/training/huang_square.yaml.
+
+    \b
+    Example (the small classifier the CI regression campaigns use, about 15 s):
+    pih train configs/training/regression.yaml
     """
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
     from pih.learn.config import TrainingSpec
-    from pih.learn.segmentation import SegmentationTrainingSpec
     from pih.load import load_spec, project_of, training_kind
 
     segmentation = training_kind(path) == "segmentation"
+    if segmentation:  # the square stage's net: only its training imports the vision extra's modules
+        from pih.learn.segmentation import SegmentationTrainingSpec
     spec = load_spec(path, SegmentationTrainingSpec if segmentation else TrainingSpec, configs=configs, models=models)
     target = out or project_of(path, configs=configs, models=models).model_path(spec.out)
     progress = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),

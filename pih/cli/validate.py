@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from pih.cli.common import ConfigsOption, ModelsOption, exit_codes
+from pih.cli.common import ConfigsOption, ModelsOption, TrustPicklesOption, exit_codes, trust_pickles
 
 
 @exit_codes
@@ -18,34 +18,46 @@ def validate(
     ] = False,
     configs: ConfigsOption = None,
     models: ModelsOption = None,
+    pickles: TrustPicklesOption = False,
 ) -> None:
     """Check campaign files (and the fragments they use) without running anything.
 
-    Every problem is reported with its file, line and key; exit 2 if any file is wrong. A model file that is
-    not trained yet is a warning naming the `pih train` command (an error with --strict; `pih run` refuses it).
+    PATH is a campaign file, a shipped campaign's name (`quickstart`) or a folder of campaign files. Every
+    problem is reported with its file, line and key; exit 2 if any file is wrong. A model file that is not
+    trained yet is one warning per model, naming the campaigns that need it and the `pih train` command that
+    makes it (an error with --strict; `pih run` refuses it).
 
-    Example: pih validate campaigns/
+    \b
+    Examples:
+    pih validate campaigns/
+    pih validate quickstart --strict
     """
-    from pih.errors import InputError
+    from pih.config.project import find_campaign
+    from pih.errors import InputError, MissingModel
     from pih.load import load_campaign
 
-    files = [f for p in paths for f in (sorted(p.glob("*.yaml")) if p.is_dir() else [p])]
+    trust_pickles(pickles)  # a campaign naming a .joblib model is refused without it, as `pih run` refuses it
+    named = [p if p.is_dir() else find_campaign(p, configs=configs) for p in paths]  # a shipped name too
+    files = [f for p in named for f in (sorted(p.glob("[!.]*.yaml")) if p.is_dir() else [p])]  # no dot-files
     problems = []
-    warned = 0
+    missing: dict[Path, tuple[str, list[str]]] = {}  # model file -> (its training command, where campaigns name it)
     for file in files:
-        warnings: list[str] = []
+        warnings: list[MissingModel] = []
         try:
             spec = load_campaign(file, configs=configs, models=models, warnings=None if strict else warnings)
         except InputError as exc:
             problems.append(str(exc))
             continue
-        for warning in dict.fromkeys(warnings):  # a variant repeats its strategies' warnings
-            typer.echo(f"warning: {warning}", err=True)
-        warned += bool(warnings)
+        for warning in warnings:
+            named = missing.setdefault(warning.path, (warning.training, []))[1]
+            if not any(place.startswith(f"{file}:") for place in named):  # a campaign's first mention of it
+                named.append(warning.where)
         variants = f" x {len(spec.variants)} variants" if spec.variants else ""
         state = "ok, once its models are trained" if warnings else "ok"
         typer.echo(
             f"{state}: {file} ({spec.trials} trials x {len(spec.strategies)} strategies{variants}, seed {spec.seed})"
         )
+    for path, (training, named) in missing.items():
+        typer.echo(f"warning: {path} is not trained yet (named at {', '.join(named)}); {training}", err=True)
     if problems:
         raise InputError("\n".join(problems))

@@ -4,7 +4,7 @@ Nothing here imports MuJoCo or a plugin: which scene, robot, sensor or strategy 
 its keys are right, is checked by `pih.load`.
 """
 
-from pih.config.base import AsTuple, ModelFile, Pair, Strict, Vector3, deep_merge, spec_hash
+from pih.config.base import AsTuple, ModelFile, Pair, Strict, Vector3, changed_keys, deep_merge, spec_hash
 from pih.config.campaign import (
     Arm,
     CampaignSpec,
@@ -58,6 +58,7 @@ __all__ = [
     "ValiditySpec",
     "VariantSpec",
     "Vector3",
+    "changed_keys",
     "deep_merge",
     "spec_hash",
 ]

@@ -12,6 +12,12 @@ from pih.config.expect import ExpectSpec
 from pih.config.samplers import InitialErrorSpec
 from pih.config.scenario import ScenarioSpec
 from pih.registry import close_matches
+from pih.rows import label_slug
+
+LABEL_MAX = 80  # characters of a strategy label: with a variant's name and a trial number, a file name holds it
+VARIANT_MAX = 60
+NAME_MAX = 100  # a campaign's name: the results/<name>/ folder
+MAX_ROWS = 1_000_000  # rows one run may hold (trials × arms): a larger study is several campaigns (other seeds)
 
 
 class LimitsSpec(Strict):
@@ -27,7 +33,7 @@ class StrategySpec(Strict):
     the strategy's own `Params` in `pih.load`)."""
 
     name: str
-    label: str = ""
+    label: Annotated[str, Field(max_length=LABEL_MAX)] = ""
     params: dict[str, Any] = {}
 
     @model_validator(mode="after")
@@ -64,7 +70,7 @@ class VariantSpec(Strict):
     """One arm of a sweep: overrides deep-merged into the campaign's scenario, every strategy's params and the
     initial error. Each strategy runs once per variant, labelled "<label> [<variant>]", from the same starts."""
 
-    name: Annotated[str, Field(min_length=1)]
+    name: Annotated[str, Field(min_length=1, max_length=VARIANT_MAX)]
     scenario: dict[str, Any] = {}
     params: dict[str, Any] = {}
     initial_error: dict[str, Any] = {}
@@ -84,7 +90,8 @@ class Arm:
 class CampaignSpec(Strict):
     """A randomized campaign: `trials` starts drawn from `seed`, each run by every strategy."""
 
-    name: Annotated[str, Field(pattern=r"^[A-Za-z0-9_.-]+$")]
+    # one path component (results/<name>/): letters, digits, '_', '.', '-', not starting with '.' or '-'
+    name: Annotated[str, Field(pattern=r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$", max_length=NAME_MAX)]
     description: str = ""
     seed: NonNegativeInt
     trials: PositiveInt
@@ -122,7 +129,9 @@ class CampaignSpec(Strict):
         dupes = sorted({x for x in labels if labels.count(x) > 1})
         if dupes:
             raise ValueError(f"strategy labels must be unique; repeated: {', '.join(dupes)}")
-        labels += [f"{s.label} [{v}]" for v in names for s in self.strategies]
+        arm_labels = [f"{s.label} [{v}]" for v in names for s in self.strategies]
+        _refuse_slug_clashes(arm_labels or labels)
+        labels += arm_labels
         if self.reference:
             for label in self.reference.strategies:
                 if label not in labels:
@@ -138,6 +147,26 @@ class CampaignSpec(Strict):
                 )
         return self
 
+    def row_count(self) -> int:
+        """Rows a full run writes: trials × arms."""
+        return self.trials * len(self.strategies) * max(1, len(self.variants))
+
     def content_hash(self) -> str:
         """SHA-256 of the resolved spec: resume refuses a run directory whose hash differs."""
         return spec_hash(self)
+
+
+def _refuse_slug_clashes(labels: list[str]) -> None:
+    """Arm labels name their trace, image and figure files (`pih.rows.label_slug`): each must give a file name, and
+    two may not give the same one (`spiral A` and `spiral_A` would overwrite each other's traces)."""
+    by_slug: dict[str, str] = {}
+    for label in labels:
+        slug = label_slug(label)
+        if not slug:
+            raise ValueError(f"strategy label {label!r} has no letter or digit to name its files by")
+        if slug in by_slug:
+            raise ValueError(
+                f"strategy labels {by_slug[slug]!r} and {label!r} both name their files {slug!r} (traces, images, "
+                "figures); make them differ in a letter or digit"
+            )
+        by_slug[slug] = label

@@ -28,8 +28,18 @@ def with_expect_block(text: str, block: dict[str, Any]) -> str:
     return body + HEADER + dumped
 
 
+def temporary_of(path: Path) -> Path:
+    """The temporary `write_atomically` writes beside `path` before the rename: a dot-file, which no folder form
+    of a command reads, so one a kill left behind is never taken for a campaign or a reference."""
+    return path.with_name(f".{path.name}.tmp")
+
+
 def write_atomically(path: Path, text: str) -> None:
-    """Replace `path`'s content in one step, so an interrupted write leaves the old file."""
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
+    """Replace `path`'s content in one step (written, flushed to disk, renamed over it), so an interrupted write
+    leaves the old file, and the new one is whole once it has its name."""
+    tmp = temporary_of(path)
+    with tmp.open("w", encoding="utf-8") as handle:
+        handle.write(text)
+        handle.flush()
+        os.fsync(handle.fileno())
     os.replace(tmp, path)

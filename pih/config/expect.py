@@ -8,6 +8,7 @@ reference rows that exact mode compares with when code, seed and libraries are t
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Any, Literal
 
 from pydantic import AfterValidator, Field, NonNegativeInt, PositiveInt, model_validator
@@ -18,13 +19,32 @@ Probability = Annotated[float, Field(ge=0, le=1)]
 
 
 def _ordered(band: tuple[float, float]) -> tuple[float, float]:
+    if not all(math.isfinite(x) for x in band):
+        raise ValueError(f"band [{band[0]}, {band[1]}]: both ends must be finite numbers")
     if band[0] > band[1]:
         raise ValueError(f"band [{band[0]}, {band[1]}]: low is above high")
     return band
 
 
+def _rate(band: tuple[float, float]) -> tuple[float, float]:
+    if band[0] < 0 or band[1] > 1:
+        raise ValueError(f"band [{band[0]}, {band[1]}]: a rate lies in [0, 1]")
+    return band
+
+
+def _non_negative(band: tuple[float, float]) -> tuple[float, float]:
+    if band[0] < 0:
+        raise ValueError(f"band [{band[0]}, {band[1]}]: a time is not negative")
+    return band
+
+
 Band = Annotated[tuple[float, float], AsTuple, AfterValidator(_ordered)]
-"""A closed interval [low, high] a figure must fall in (a two-element list in YAML)."""
+"""A closed interval [low, high] a figure must fall in (a two-element list in YAML): finite and ordered, so a
+band can always fail."""
+RateBand = Annotated[Band, AfterValidator(_rate)]
+"""A band of a rate: inside [0, 1]."""
+TimeBand = Annotated[Band, AfterValidator(_non_negative)]
+"""A band of a time in seconds: not below 0."""
 
 
 def in_band(band: tuple[float, float], value: float) -> bool:
@@ -35,8 +55,8 @@ class ArmExpectation(Strict):
     """Bands for one arm: success rate and mean time of successful trials (two-sided), classification
     accuracy (a floor), invalid and error rows (ceilings). A figure left out is not checked."""
 
-    success_rate: Band | None = None
-    mean_time_s: Band | None = None
+    success_rate: RateBand | None = None
+    mean_time_s: TimeBand | None = None
     accuracy_min: Probability | None = None
     invalid_max: NonNegativeInt | None = None
     errors_max: NonNegativeInt | None = None
@@ -111,8 +131,9 @@ class Comparison(Strict):
 
 
 class Blessed(Strict):
-    """Where the bands came from: the reference run, its code and libraries, and its rows' file (beside the
-    campaign), which exact mode compares a run with."""
+    """Where the bands came from: the reference run, its code, libraries and machine's floating point, and its
+    rows' file (beside the campaign) with that file's SHA-256, which exact mode and the paired checks compare a
+    run with. A file whose bytes are not `rows_sha256` is not the reference this block was blessed with."""
 
     run: str
     date: str
@@ -123,6 +144,8 @@ class Blessed(Strict):
     versions: dict[str, str | None] = {}
     models: dict[str, str] = {}  # SHA-256 of each model file, named relative to the models folder
     rows: str
+    rows_sha256: str | None = None  # None: blessed before the hash was recorded (pih check asks to bless again)
+    float_identity: dict[str, Any] | None = None  # the reference machine's (pih.run.provenance.float_identity)
     confidence: Annotated[float, Field(gt=0, lt=1)] = 0.99
 
 

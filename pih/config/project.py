@@ -46,9 +46,16 @@ class Project:
         return sorted(p.stem for p in self.fragments(kind).glob("*.yaml"))
 
     def model_path(self, value: str) -> Path:
-        """A model file named relative to the models folder (an absolute path stays as it is)."""
-        path = Path(value).expanduser()
-        return path if path.is_absolute() else self.models / path
+        """A model file (or training `out` folder) named relative to the models folder, as an absolute path; an
+        absolute path must name a place inside it too. A campaign is a file users share: it must not make pih
+        read or write outside the folder they chose for models (`..`, or an absolute path elsewhere, is an
+        InputError the caller locates). The check is on the path as written (no symlinks followed), so a link the
+        user put inside the models folder still works."""
+        folder = Path(os.path.normpath(self.models))
+        path = Path(os.path.normpath(folder / Path(value).expanduser()))
+        if not path.is_relative_to(folder):
+            raise InputError(f"names a place outside the models folder {folder} (got {value!r})")
+        return path
 
     def training_command(self, model_path: Path) -> str:
         """How to make `model_path`: the `pih train` command of the training set-up whose `out` is its folder."""
@@ -56,9 +63,10 @@ class Project:
         for config in sorted((self.configs / "training").glob("*.yaml")):
             try:
                 out = (yaml.safe_load(config.read_text()) or {}).get("out")
-            except (yaml.YAMLError, OSError, AttributeError):
+                folder = self.model_path(out).resolve() if isinstance(out, str) else None
+            except (yaml.YAMLError, OSError, AttributeError, InputError):  # InputError: an `out` outside models
                 continue
-            if isinstance(out, str) and self.model_path(out).resolve() == model_path.parent.resolve():
+            if folder == model_path.parent.resolve():
                 return f"train it with: pih train {_shown(config)}{models_option}"
         return f"train it with `pih train <training config>{models_option}` (see {_shown(self.configs / 'training')})"
 

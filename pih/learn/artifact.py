@@ -1,8 +1,12 @@
-"""Model artifacts: a joblib file and its JSON card (dataset, features, hyperparameters, accuracies, hash).
+"""Model artifacts: a skops file and its JSON card (dataset, features, hyperparameters, accuracies, hash).
 
-Campaigns name the joblib file relative to the models folder; loading checks the card is there and that the
+Campaigns name the `.skops` file relative to the models folder; loading checks the card is there and that the
 file is the one the card describes (SHA-256), so a stale or swapped model is refused with a message that says
-how to retrain.
+how to retrain. The card proves only that file and card agree, not that the file is safe: the file is read with
+`skops.io`, which builds objects without unpickling, and only a pipeline of the types pih trains
+(`TRUSTED_TYPES`) is accepted; anything else is refused by name before it is built. Old joblib files are pickles,
+which run whatever code they hold when loaded: they are read only when the user trusts them (`--trust-pickles`,
+which sets `$PIH_TRUST_PICKLES` for every process that loads models; a remote Dask worker needs it set itself).
 """
 
 from __future__ import annotations
@@ -13,19 +17,28 @@ import os
 from pathlib import Path
 from typing import Any
 
-import joblib
+import skops.io
 from sklearn.pipeline import Pipeline
 
 from pih.cards import card_path, file_hash, read_checked_card
+from pih.errors import ModelFileError
 
 CARD_KIND = "pih.domain_classifier"
+SUFFIX = ".skops"
+PICKLE_SUFFIX = ".joblib"  # what pih wrote before the skops format: read only with --trust-pickles
+TRUST_PICKLES_ENV = "PIH_TRUST_PICKLES"
+# The types a pih classifier holds (`pih.learn.search.svm_pipeline`: MinMaxScaler, then the RBF SVC), passed to
+# skops as its trusted types and the only estimators accepted in the file. For a model `pih train` wrote,
+# `skops.io.get_untrusted_types` reports none (skops 0.16 trusts these classes, numpy arrays and builtins itself);
+# naming them keeps the list pih's own, whatever skops trusts by default.
+TRUSTED_TYPES = ["sklearn.pipeline.Pipeline", "sklearn.preprocessing._data.MinMaxScaler", "sklearn.svm._classes.SVC"]
 
 
 def save_model(path: Path, model: Pipeline, card: dict[str, Any]) -> None:
-    """Write model and card atomically (temporary files renamed), the card carrying the model's hash."""
+    """Write model (skops) and card atomically (temporary files renamed), the card carrying the model's hash."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
-    joblib.dump(model, tmp)
+    skops.io.dump(model, tmp)
     card = {"kind": CARD_KIND, **card, "sha256": file_hash(tmp)}
     tmp_card = card_path(path).with_name(card_path(path).name + ".tmp")
     tmp_card.write_text(json.dumps(card, indent=2, sort_keys=True) + "\n")
@@ -33,13 +46,63 @@ def save_model(path: Path, model: Pipeline, card: dict[str, Any]) -> None:
     os.replace(tmp_card, card_path(path))
 
 
+def pickles_trusted() -> bool:
+    """Whether the user trusts pickled (joblib) model files: `--trust-pickles`, or `$PIH_TRUST_PICKLES=1`."""
+    return os.environ.get(TRUST_PICKLES_ENV) == "1"
+
+
 def read_card(path: Path) -> dict[str, Any]:
-    """The card of the classifier at `path`, after checking both exist and agree (`pih.cards`); `pih.load` adds
-    the `pih train` command that makes the file to either error's message."""
-    return read_checked_card(path, kind=CARD_KIND, what="classifier")
+    """The card of the classifier at `path`, after checking both exist and agree (`pih.cards`) and that the file
+    is one pih may load (a skops file of trusted types, or a trusted pickle); `pih.load` adds the `pih train`
+    command that makes the file to each error's message."""
+    card = read_checked_card(path, kind=CARD_KIND, what="classifier")
+    if path.suffix != PICKLE_SUFFIX:
+        load_model(str(path), card["sha256"])  # built without running code; kept for the trials (cached)
+    elif not pickles_trusted():
+        _refuse_pickle(path)
+    return card
+
+
+def load_model(path: str, sha256: str) -> Pipeline:
+    """The fitted pipeline, loaded once per process for a given file content; a pickle only when trusted."""
+    if Path(path).suffix == PICKLE_SUFFIX and not pickles_trusted():
+        _refuse_pickle(Path(path))
+    return _load(path, sha256)
 
 
 @functools.lru_cache(maxsize=8)
-def load_model(path: str, sha256: str) -> Pipeline:
-    """The fitted pipeline, loaded once per process for a given file content."""
-    return joblib.load(path)
+def _load(path: str, sha256: str) -> Pipeline:
+    file = Path(path)
+    if file.suffix == PICKLE_SUFFIX:
+        import joblib
+
+        return joblib.load(path)
+    if file.suffix != SUFFIX:
+        raise ModelFileError(file, f"classifier {path}: not a {SUFFIX} file (pih train writes <method>_svm{SUFFIX})")
+    try:
+        untrusted = [name for name in skops.io.get_untrusted_types(file=path) if name not in TRUSTED_TYPES]
+        if untrusted:
+            raise ModelFileError(file, f"classifier {path} holds types pih does not trust: {', '.join(untrusted)}")
+        model = skops.io.load(path, trusted=TRUSTED_TYPES)
+    except ModelFileError:
+        raise
+    except Exception as exc:  # whatever the file's content makes skops raise: the file is what is wrong
+        raise ModelFileError(file, f"classifier {path}: not a readable skops file ({exc!r})") from None
+    # The pipeline, then its steps in order: skops itself trusts every scikit-learn estimator, pih only its own.
+    found = [_type_name(model)] + ([_type_name(step) for _, step in model.steps] if isinstance(model, Pipeline) else [])
+    if found != TRUSTED_TYPES:
+        expected = " -> ".join(TRUSTED_TYPES)
+        raise ModelFileError(file, f"classifier {path} holds {' -> '.join(found)}, not a pih classifier ({expected})")
+    return model
+
+
+def _type_name(obj: Any) -> str:
+    return f"{type(obj).__module__}.{type(obj).__qualname__}"
+
+
+def _refuse_pickle(path: Path) -> None:
+    raise ModelFileError(
+        path,
+        f"classifier {path} is a joblib pickle, which runs whatever code it holds when loaded: retrain it to write "
+        f"a {SUFFIX} file, or pass --trust-pickles if you trust this file",
+    )

@@ -114,7 +114,7 @@ def render_frames(spec: SegmentationTrainingSpec, count: int, *, stream: int,
         place(rig, robot, {"x_mm": 0.0, "y_mm": 0.0, "deflection_deg": deflection, "light": light})
         robot.touch_down(f.press_n)
         frame = robot.capture(camera)
-        sensor = robot.cameras[camera]
+        sensor = rig.sensors[camera]
         assert isinstance(sensor, Camera)
         ids = sensor.labels(rig.data)
         label = np.zeros(ids.shape, np.uint8)

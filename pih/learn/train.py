@@ -10,7 +10,7 @@ from typing import Any
 
 import pandas as pd
 
-from pih.learn.artifact import save_model
+from pih.learn.artifact import SUFFIX, save_model
 from pih.learn.config import TrainingSpec
 from pih.learn.dataset import collect_dataset, split
 from pih.learn.search import Fitness, SearchResult, ga_search, grid_search, pso_search, svm_pipeline
@@ -62,7 +62,7 @@ def train_models(
     for result in results:
         model = svm_pipeline(result.C, result.gamma).fit(X, y)
         accuracy = float((model.predict(test[spec.features].to_numpy()) == test["label"].astype(str)).mean())
-        path = out / f"{result.method}_svm.joblib"
+        path = out / f"{result.method}_svm{SUFFIX}"
         save_model(path, model, _card(spec, result, accuracy, dataset, source))
         models.append(TrainedModel(result, accuracy, path))
     if spec.cv_surface is not None:  # after the searches, so their evaluation counts are their own

@@ -2,7 +2,8 @@
 
 The bands are 99 % prediction intervals for a rerun of the same size; the comparisons the campaign already
 states (the paper's claims, written by hand) are kept as they are; `blessed` records the reference's code,
-libraries, campaign hash and date, and names the file its rows are kept in for exact mode.
+libraries, machine floating point, campaign hash and date, and names the file its rows are kept in (with the
+file's SHA-256) for exact mode and the paired checks.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ def blessed_expect(
     *,
     run: str,
     rows_file: str,
+    rows_sha256: str | None = None,
     comparisons: list[Comparison],
     confidence: float = CONFIDENCE,
 ) -> dict[str, Any]:
@@ -68,6 +70,8 @@ def blessed_expect(
             "versions": {name: versions.get(name) for name in EXACT_LIBRARIES},
             "models": portable_model_files(manifest),
             "rows": rows_file,
+            "rows_sha256": rows_sha256,
+            "float_identity": manifest.get("float_identity"),
             "confidence": confidence,
         },
         "arms": arms,

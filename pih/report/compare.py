@@ -8,16 +8,16 @@ the seed and the command that replays it.
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import dataclass, field
 
 import pandas as pd
 
+from pih.config import changed_keys
 from pih.report.cells import num, pct
 from pih.report.paired import mcnemar_exact, paired_mean_difference_interval
 from pih.report.view import RunView
-from pih.rows import Row
+from pih.rows import Row, same_start
 
 
 @dataclass(frozen=True)
@@ -61,6 +61,15 @@ class RunComparison:
     flips: list[Flip]
     other_starts: int = 0  # rows left unpaired because the two runs drew different starts for them
     only_one: list[str] = field(default_factory=list)  # labels one run lacks
+    campaign_changes: list[str] = field(default_factory=list)  # 'key: A → B', the seed left out
+    unfinished: dict[str, str] = field(default_factory=dict)  # "A"/"B" -> the status of a run that did not finish
+
+
+def campaign_changes(a: RunView, b: RunView) -> list[str]:
+    """Where the two runs' resolved campaigns differ, the seed aside ('key: A → B'): a comparison of two code versions
+    has none, one of two parameter sets names exactly what was changed, anything else is worth a second look."""
+    ours, theirs = ({k: v for k, v in view.campaign.items() if k != "seed"} for view in (a, b))
+    return changed_keys(ours, theirs)
 
 
 def compare_runs(a: RunView, b: RunView) -> RunComparison:
@@ -75,14 +84,16 @@ def compare_runs(a: RunView, b: RunView) -> RunComparison:
         pairs = []
         for trial in sorted(rows_a.keys() & rows_b.keys()):
             ra, rb = rows_a[trial], rows_b[trial]
-            if not _same_start(ra, rb):
+            if not same_start(ra, rb):
                 other += 1
                 continue
             pairs.append((ra, rb))
             if (ra["status"], bool(ra["success"])) != (rb["status"], bool(rb["success"])):
                 flips.append(Flip(label, trial, int(ra["seed"]), _outcome(ra), _outcome(rb)))
         arms.append(_arm_difference(label, [(x, y) for x, y in pairs if x["status"] == y["status"] == "ok"]))
-    return RunComparison(arms, flips, other, only)
+    unfinished = {name: str(view.manifest.get("status")) for name, view in (("A", a), ("B", b))
+                  if view.manifest.get("status") != "complete"}  # fmt: skip
+    return RunComparison(arms, flips, other, only, campaign_changes(a, b), unfinished)
 
 
 def _arm_difference(label: str, pairs: list[tuple[Row, Row]]) -> ArmDifference:
@@ -103,12 +114,6 @@ def _arm_difference(label: str, pairs: list[tuple[Row, Row]]) -> ArmDifference:
         sum(times_b) / len(timed) if timed else math.nan,
         low,
         high,
-    )
-
-
-def _same_start(a: Row, b: Row) -> bool:
-    return a.get("seed") == b.get("seed") and json.dumps(a.get("initial_error"), sort_keys=True) == json.dumps(
-        b.get("initial_error"), sort_keys=True
     )
 
 
@@ -152,6 +157,16 @@ def comparison_markdown(result: RunComparison, *, run_a: str, run_b: str) -> str
         "the trials only one run succeeded. Times: mean of trials both succeeded; difference B − A with a 95 %",
         "paired bootstrap interval.",
         "",
+    ]
+    if result.campaign_changes:
+        lines += [f"The two runs' campaigns differ in {len(result.campaign_changes)} key(s) besides the seed:", ""]
+        lines += [f"- {change}" for change in result.campaign_changes[:20]]
+        more = len(result.campaign_changes) - 20
+        lines += ([f"- and {more} more"] if more > 0 else []) + [""]
+    if result.unfinished:
+        said = ", ".join(f"{name} (status {status})" for name, status in result.unfinished.items())
+        lines += [f"Not finished: {said}; compared on the trials recorded so far.", ""]
+    lines += [
         "| strategy | paired | success A | success B | McNemar p | mean time A s | mean time B s | B − A s [95 %] |",
         "|---|---:|---:|---:|---:|---:|---:|---:|",
     ]

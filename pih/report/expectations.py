@@ -2,8 +2,11 @@
 
 Per-arm bands read the figures `summary.csv` reports (the same definitions, so a band and the table cannot
 disagree); comparisons pair the two arms' status-ok rows trial by trial (same starts) and decide by a test;
-exact mode, where the run's code, campaign, seed and libraries are the blessed reference's own, asks for the
-reference's rows field for field.
+exact mode, where the run's code, campaign, seed, libraries and machine floating point are the blessed
+reference's own, asks for the reference's rows field for field. Where exact mode does not apply, each arm is
+also held to the reference rows trial by trial (same starts): McNemar's exact test on the trials whose outcome
+differs, a paired t interval on the times of the trials both succeeded. Every band and paired check says the
+smallest change it would detect at its size (`CheckResult.detects`).
 """
 
 from __future__ import annotations
@@ -20,11 +23,11 @@ import pandas as pd
 from pih.config.expect import Blessed, Comparison, ExpectSpec, in_band
 from pih.report.cells import pct
 from pih.report.frames import column, ok_rows, success_times
-from pih.report.paired import mcnemar_exact, paired_t_p
+from pih.report.paired import mcnemar_detectable_losses, mcnemar_exact, paired_t_interval, paired_t_p
 from pih.report.stats import fisher_p, welch_p
 from pih.report.summary import summarise
 from pih.report.view import RunView
-from pih.rows import Row, differing_fields, row_key
+from pih.rows import Row, describe_key, differing_fields, row_key, same_start, strict_json
 
 EXACT_LIBRARIES = ("mujoco", "numpy")  # the libraries whose floating point a row's every digit depends on
 
@@ -39,12 +42,15 @@ class CheckResult:
     expected: str
     passed: bool
     detail: str = ""
+    detects: str = ""  # the smallest change this check would detect at the run's size ("" where not stated)
 
 
-def check_run(view: RunView, expect: ExpectSpec) -> list[CheckResult]:
-    """Every per-arm band and every comparison of `expect`, judged on the run's rows."""
+def check_run(view: RunView, expect: ExpectSpec, *, reference: RunView | None = None) -> list[CheckResult]:
+    """Every per-arm band and every comparison of `expect`, judged on the run's rows; with the `reference` run
+    (the blessed rows), each rate and time band also says how far from the reference's figure it lets a run go."""
     campaign = str(view.campaign.get("name", "?"))
     summary = summarise(view).set_index("strategy")
+    ours = summarise(reference).set_index("strategy") if reference is not None else None
     results = []
     for label, bands in expect.arms.items():
         if label not in summary.index:
@@ -53,17 +59,20 @@ def check_run(view: RunView, expect: ExpectSpec) -> list[CheckResult]:
             continue
         figures = summary.loc[label]
         trials = int(figures["trials"])
+        blessed = ours.loc[label] if ours is not None and label in ours.index else None
         if bands.success_rate is not None:
             rate = float(figures["success_rate"])
             shown = f"{pct(rate)} ({int(figures['successes'])}/{trials})"
             results.append(CheckResult(campaign, f"{label}: success rate", shown,
                                        f"in [{pct(bands.success_rate[0])}, {pct(bands.success_rate[1])}]",
-                                       not math.isnan(rate) and in_band(bands.success_rate, rate)))  # fmt: skip
+                                       not math.isnan(rate) and in_band(bands.success_rate, rate),
+                                       detects=_band_reach(bands.success_rate, blessed, "success_rate")))  # fmt: skip
         if bands.mean_time_s is not None:
             mean = float(figures["mean_time_s"])
             results.append(CheckResult(campaign, f"{label}: mean time of successes", _seconds(mean),
                                        f"in [{_seconds(bands.mean_time_s[0])}, {_seconds(bands.mean_time_s[1])}]",
-                                       not math.isnan(mean) and in_band(bands.mean_time_s, mean)))  # fmt: skip
+                                       not math.isnan(mean) and in_band(bands.mean_time_s, mean),
+                                       detects=_band_reach(bands.mean_time_s, blessed, "mean_time_s")))  # fmt: skip
         if bands.accuracy_min is not None:
             accuracy = float(figures["accuracy"])
             results.append(CheckResult(campaign, f"{label}: classification accuracy", pct(accuracy),
@@ -77,6 +86,19 @@ def check_run(view: RunView, expect: ExpectSpec) -> list[CheckResult]:
                                            count <= ceiling))  # fmt: skip
     results += [judge_comparison(view, c, campaign) for c in expect.comparisons]
     return results
+
+
+def _band_reach(band: tuple[float, float], blessed: pd.Series | None, figure: str) -> str:
+    """How far below and above the reference's own figure a run must move to leave `band` (unpaired)."""
+    value = float(blessed[figure]) if blessed is not None else math.nan
+    if math.isnan(value):
+        return ""
+    if figure == "success_rate":
+        drop = "no drop" if band[0] <= 0 else f"a drop > {100 * (value - band[0]):.1f} points"
+        rise = "no rise" if band[1] >= 1 else f"a rise > {100 * (band[1] - value):.1f} points"
+        return f"{drop}, {rise}, from {pct(value)} (unpaired)"
+    faster = "no speed-up" if band[0] <= 0 else f"a speed-up > {value - band[0]:.3g} s"
+    return f"a slowdown > {band[1] - value:.3g} s, {faster}, from {value:.3g} s (unpaired)"
 
 
 def paired_values(view: RunView, comparison: Comparison) -> tuple[pd.Series, pd.Series]:
@@ -211,7 +233,8 @@ def portable_model_files(manifest: dict[str, Any]) -> dict[str, str]:
 
 def exact_mode_blocker(manifest: dict[str, Any], blessed: Blessed) -> str | None:
     """Why exact mode does not apply to this run (None when it does): its code, campaign (seed and trials
-    included), model files or libraries differ from the blessed reference's."""
+    included), model files, libraries or machine floating point (`float_identity`; unknown on either side
+    blocks it) differ from the blessed reference's."""
     source = (manifest.get("code") or {}).get("source_sha256")
     if not source or source != blessed.code.get("source_sha256"):
         return "the code differs from the reference's"
@@ -223,27 +246,124 @@ def exact_mode_blocker(manifest: dict[str, Any], blessed: Blessed) -> str | None
     changed = [name for name in EXACT_LIBRARIES if versions.get(name) != blessed.versions.get(name)]
     if changed:
         return f"{', '.join(changed)} differ from the reference's"
+    difference = float_identity_difference(manifest.get("float_identity"), blessed.float_identity)
+    if difference:
+        return f"this machine's floating point differs from the reference's ({difference})"
     return None
+
+
+def float_identity_difference(ours: dict[str, Any] | None, theirs: dict[str, Any] | None) -> str:
+    """What differs between two machines' floating-point identities, briefly ("" when they are one); a side that
+    records none is unknown, which is a difference."""
+    if not ours or not ours.get("hash"):
+        return "the run's is unknown: its manifest predates the record"
+    if not theirs or not theirs.get("hash"):
+        return "the reference's is unknown: blessed before it was recorded"
+    if ours["hash"] == theirs["hash"]:
+        return ""
+    parts = []
+    for key in ("machine", "cpu", "blas", "libc", "environment"):
+        if ours.get(key) != theirs.get(key):
+            parts.append(f"{key} {ours.get(key)!s} here, {theirs.get(key)!s} there")
+    here, there = set(ours.get("flags") or []), set(theirs.get("flags") or [])
+    if here != there:
+        changes = [f"+{f}" for f in sorted(here - there)] + [f"-{f}" for f in sorted(there - here)]
+        parts.append(f"flags {' '.join(changes[:6])}{' …' if len(changes) > 6 else ''}")
+    return "; ".join(parts) or f"identity {ours['hash']} here, {theirs['hash']} there"
 
 
 def exact_result(campaign: str, rows: list[Row], reference: list[Row]) -> CheckResult:
     """Exact mode: the run's rows against the reference rows, listing trials that changed and their fields."""
     ours, theirs = ({row_key(r): r for r in rs} for rs in (rows, reference))
-    changes = [f"trial {k[0]} {k[1]!r}: missing" for k in sorted(theirs.keys() - ours.keys())]
-    changes += [f"trial {k[0]} {k[1]!r}: not in the reference" for k in sorted(ours.keys() - theirs.keys())]
-    for key in sorted(ours.keys() & theirs.keys()):
+    changes = [f"{describe_key(k)}: missing" for k in sorted(theirs.keys() - ours.keys(), key=_order)]
+    changes += [f"{describe_key(k)}: not in the reference" for k in sorted(ours.keys() - theirs.keys(), key=_order)]
+    for key in sorted(ours.keys() & theirs.keys(), key=_order):
         fields = differing_fields(ours[key], theirs[key])
         if fields:
-            changes.append(f"trial {key[0]} {key[1]!r}: {', '.join(fields)}")
+            changes.append(f"{describe_key(key)}: {', '.join(fields)}")
     value = f"{len(ours)} rows, {len(changes)} changed"
     return CheckResult(campaign, "rows identical to the blessed reference (exact mode)", value,
                        f"{len(theirs)} rows, field for field", not changes, "; ".join(changes))  # fmt: skip
 
 
+def _order(key: tuple) -> tuple:
+    return tuple("" if part is None else part for part in key)
+
+
 def reference_rows_text(rows: list[Row]) -> str:
-    """Rows as the reference file holds them: sorted by trial and label, wall time left out."""
-    ordered = sorted(rows, key=row_key)
-    return "".join(json.dumps({k: v for k, v in r.items() if k != "wall_s"}, sort_keys=True) + "\n" for r in ordered)
+    """Rows as the reference file holds them: strict JSON lines sorted by trial, label and variant, every field
+    kept (exact mode ignores `wall_s`, but a reference row is a trial row, contract fields and all)."""
+    ordered = sorted(rows, key=lambda r: _order(row_key(r)))
+    return "".join(strict_json(r, sort_keys=True) + "\n" for r in ordered)
+
+
+def rows_sha256(data: bytes) -> str:
+    """The SHA-256 a campaign's `blessed.rows_sha256` records of its reference rows file's bytes."""
+    return hashlib.sha256(data).hexdigest()
+
+
+def reference_paired_results(
+    campaign: str, rows: list[Row], reference: list[Row], expect: ExpectSpec, *, confidence: float
+) -> list[CheckResult]:
+    """Each arm held to the blessed reference rows on the same starts (trial, arm and variant, seed and initial
+    error equal; status ok in both), for the figures its bands cover:
+
+    - success (an arm with a `success_rate` band): McNemar's exact test on the trials where run and reference
+      differ, failing when the run is shown worse at α = 1 − `confidence` (one-sided);
+    - time (an arm with a `mean_time_s` band): the mean paired difference of the trials both succeeded, failing
+      when its two-sided t interval at `confidence` leaves out 0 (slower or faster).
+
+    Each says the smallest change it would detect at this size: the lost trials McNemar needs, the interval's
+    half-width."""
+    alpha = 1 - confidence
+    theirs = {row_key(r): r for r in reference}
+    results = []
+    for label, bands in expect.arms.items():
+        pairs = [(r, theirs[row_key(r)]) for r in rows if r["strategy"] == label and row_key(r) in theirs]
+        pairs = [(a, b) for a, b in pairs if same_start(a, b) and a["status"] == b["status"] == "ok"]
+        if bands.success_rate is not None:
+            results.append(_paired_success(campaign, label, pairs, alpha))
+        if bands.mean_time_s is not None:
+            results.append(_paired_time(campaign, label, pairs, confidence))
+    return results
+
+
+def _paired_success(campaign: str, label: str, pairs: list[tuple[Row, Row]], alpha: float) -> CheckResult:
+    name = f"{label}: paired success (McNemar)"
+    ours = np.array([bool(a["success"]) for a, _ in pairs], dtype=bool)
+    theirs = np.array([bool(b["success"]) for _, b in pairs], dtype=bool)
+    test = mcnemar_exact(ours, theirs, alternative="less")
+    n, lost, gained = len(pairs), test.only_b, test.only_a
+    value = (f"{int(ours.sum())}/{n} vs the reference's {int(theirs.sum())}/{n}: {lost} lost, {gained} gained, "
+             f"p = {test.p_value:.3g}")  # fmt: skip
+    needed = mcnemar_detectable_losses(alpha=alpha)
+    if not n:
+        detects = "nothing: no trial pairs with the reference"
+    elif needed > int(theirs.sum()):
+        detects = f"no loss: it takes {needed} lost, the reference has {int(theirs.sum())} successes"
+    else:
+        detects = f"{needed} lost of {n} ({pct(needed / n)}), none gained"
+    passed = test.p_value >= alpha
+    detail = "" if passed else f"the run is shown worse than the reference on the same starts ({lost} trials lost)"
+    return CheckResult(campaign, name, value, f"not shown worse at α = {alpha:g} (one-sided)", passed, detail,
+                       detects)  # fmt: skip
+
+
+def _paired_time(campaign: str, label: str, pairs: list[tuple[Row, Row]], confidence: float) -> CheckResult:
+    name = f"{label}: paired time (t)"
+    both = [(float(a["time_s"]), float(b["time_s"])) for a, b in pairs if a["success"] and b["success"]]
+    expected = f"its {pct(confidence)} interval holds 0 s"
+    if len(both) < 2:
+        return CheckResult(campaign, name, f"{len(both)} trials both succeeded", expected, True,
+                           "too few to test; the mean-time band still applies", "nothing: too few pairs")  # fmt: skip
+    d = np.array([x - y for x, y in both])
+    mean, half = paired_t_interval(d, confidence=confidence)
+    reference_mean = float(np.mean([y for _, y in both]))
+    value = f"{mean:+.3g} s ± {half:.3g} s over {len(both)} trials both succeeded"
+    passed = abs(mean) <= half
+    detail = "" if passed else f"the run is {'slower' if mean > 0 else 'faster'} than the reference on the same starts"
+    share = f" ({pct(half / reference_mean)})" if reference_mean > 0 else ""
+    return CheckResult(campaign, name, value, expected, passed, detail, f"a shift of ±{half:.3g} s{share}")
 
 
 def _seconds(value: float) -> str:

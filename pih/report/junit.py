@@ -1,5 +1,6 @@
 """JUnit XML of `pih check`'s results: one test suite per campaign, one test case per expectation, so GitLab,
-GitHub Actions and Jenkins list each check and its failure natively."""
+GitHub Actions and Jenkins list each check and its failure natively. A case's text holds the value, what was
+expected, the smallest change the check detects at this size where it says, and why it failed."""
 
 from __future__ import annotations
 
@@ -19,9 +20,9 @@ def junit_xml(results: list[CheckResult]) -> str:
                               failures=str(sum(not r.passed for r in cases)), errors="0", skipped="0")  # fmt: skip
         for result in cases:
             case = ET.SubElement(suite, "testcase", classname=f"pih.check.{campaign}", name=result.name)
-            text = f"value: {result.value}\nexpected: {result.expected}" + (
-                f"\n{result.detail}" if result.detail else ""
-            )
+            text = f"value: {result.value}\nexpected: {result.expected}"
+            text += f"\ndetects: {result.detects}" if result.detects else ""
+            text += f"\n{result.detail}" if result.detail else ""
             if result.passed:
                 ET.SubElement(case, "system-out").text = text
             else:

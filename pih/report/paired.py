@@ -1,8 +1,8 @@
 """Paired tests on the same starts: two arms (or two runs) that ran the same trials are compared trial by trial.
 
 McNemar's exact test for outcomes (a binomial test on the discordant pairs: only trials where exactly one side
-succeeded say which side is better), a one-sided paired t-test for a numeric claim with a factor, and a paired
-bootstrap interval for a mean difference.
+succeeded say which side is better), a one-sided paired t-test for a numeric claim with a factor, a paired t
+interval for a mean difference and a paired bootstrap one, and the smallest change each would detect.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-from scipy.stats import binomtest, bootstrap, ttest_1samp
+from scipy.stats import binomtest, bootstrap, t, ttest_1samp
 
 Alternative = Literal["two-sided", "greater", "less"]
 
@@ -44,6 +44,29 @@ def mcnemar_exact(a: np.ndarray, b: np.ndarray, *, alternative: Alternative = "t
     n = only_a + only_b
     p = 1.0 if n == 0 else float(binomtest(only_a, n, 0.5, alternative=alternative).pvalue)
     return McNemar(only_a, only_b, len(a), p)
+
+
+def mcnemar_detectable_losses(*, alpha: float) -> int:
+    """The fewest trials one side must lose (with nothing won back) for McNemar's one-sided exact test to show it
+    worse at level `alpha`: the smallest k with ½^k < α (7 at α = 0.01, 5 at α = 0.05). The losses can only fall
+    on the trials the other side succeeded in, so a reference with fewer successes cannot be shown beaten."""
+    if not 0 < alpha < 1:
+        raise ValueError(f"alpha {alpha}: must lie in (0, 1)")
+    losses = 1
+    while binomtest(0, losses, 0.5, alternative="less").pvalue >= alpha:
+        losses += 1
+    return losses
+
+
+def paired_t_interval(differences: np.ndarray, *, confidence: float) -> tuple[float, float]:
+    """The mean of paired `differences` and the half-width of its two-sided t interval at `confidence`: the
+    smallest mean shift the paired t-test would show at this size and spread (NaN below 2 pairs; 0 when every
+    difference is the same)."""
+    d = np.asarray(differences, dtype=float)
+    if len(d) < 2:
+        return (float(d.mean()) if len(d) else math.nan), math.nan
+    spread = float(d.std(ddof=1)) if not np.all(d == d[0]) else 0.0
+    return float(d.mean()), float(t.ppf(1 - (1 - confidence) / 2, len(d) - 1) * spread / math.sqrt(len(d)))
 
 
 def paired_t_p(differences: np.ndarray, *, alternative: Alternative) -> float:

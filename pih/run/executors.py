@@ -11,15 +11,21 @@ CLI's `--address`).
 from __future__ import annotations
 
 import concurrent.futures as cf
+import itertools
 import multiprocessing
 import os
+import select
 import signal
+import threading
+import time
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import Any, ClassVar
 
 from pih.errors import InputError
 from pih.registry import Registry
+
+WINDOW_PER_WORKER = 2  # tasks submitted per worker process: one running, one ready to start
 
 
 class Executor(ABC):
@@ -52,8 +58,33 @@ class SerialExecutor(Executor):
             yield fn(task)
 
 
-def _ignore_sigint() -> None:
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and stops the pool
+def _worker_start(parent: int) -> None:
+    """A pool worker's start: Ctrl-C is the parent's to handle (it stops the pool), and the worker ends itself when
+    the parent process does, however it ends (a kill -9 leaves no one to stop the pool)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    threading.Thread(target=_exit_with, args=(parent,), name="pih-parent-watch", daemon=True).start()
+
+
+def _exit_with(parent: int) -> None:
+    """Block until process `parent` ends, then end this one at once (no cleanup: the parent's run is over)."""
+    try:
+        handle = os.pidfd_open(parent)
+    except (AttributeError, OSError):  # no pidfd (not Linux, or an old kernel): look every second
+        while _alive(parent):
+            time.sleep(1.0)
+        os._exit(1)
+    select.select([handle], [], [])
+    os._exit(1)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 class ProcessPoolExecutor(Executor):
@@ -69,12 +100,27 @@ class ProcessPoolExecutor(Executor):
     def __init__(self, jobs: int) -> None:
         super().__init__(jobs)
         context = multiprocessing.get_context("forkserver")
-        self._pool = cf.ProcessPoolExecutor(max_workers=jobs, initializer=_ignore_sigint, mp_context=context)
+        self._pool = cf.ProcessPoolExecutor(max_workers=jobs, initializer=_worker_start, initargs=(os.getpid(),),
+                                            mp_context=context)  # fmt: skip
 
     def map_unordered(self, fn: Callable[[Any], Any], tasks: Iterable[Any]) -> Iterator[Any]:
-        futures = [self._pool.submit(fn, task) for task in tasks]
-        for future in cf.as_completed(futures):
-            yield future.result()
+        """Results as they finish, with at most two tasks per worker submitted at a time: a plan of a million
+        trials is drawn as the workers free up, never held as a million futures."""
+        pending = iter(tasks)
+        running: set[cf.Future[Any]] = set()
+
+        def top_up() -> None:
+            for task in itertools.islice(pending, max(0, WINDOW_PER_WORKER * self.jobs - len(running))):
+                running.add(self._pool.submit(fn, task))
+
+        top_up()
+        while running:
+            done, _ = cf.wait(running, return_when=cf.FIRST_COMPLETED)
+            for future in done:
+                running.discard(future)
+                result = future.result()
+                top_up()  # before the caller records the row: the workers stay busy meanwhile
+                yield result
         self._pool.shutdown()
 
     def close(self) -> None:

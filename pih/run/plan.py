@@ -1,30 +1,88 @@
-"""Plan a campaign into trial tasks: trial-major, each trial's starting error drawn once and shared by all arms."""
+"""Plan a campaign into trial tasks: trial-major, each trial's starting error drawn once and shared by all arms.
+
+A plan is lazy: `Plan[i]` draws task i when it is asked for, so a campaign of a million trials costs nothing to
+plan, and an executor draws tasks as its workers free up. The number of rows one run may hold is bounded
+(`MAX_ROWS`, checked when the campaign is loaded).
+"""
 
 from __future__ import annotations
 
-from pih.config import CampaignSpec
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+from typing import overload
+
+from pih.config import Arm, CampaignSpec
 from pih.errors import InputError
 from pih.registry import close_matches
+from pih.rows import RowKey
 from pih.sampling import sample_initial_error
 from pih.seeding import error_rng, trial_seed
 from pih.sim.scenes import SCENES
 from pih.trial import TrialTask
 
 
-def plan(spec: CampaignSpec, *, strategies: list[str] | None = None) -> list[TrialTask]:
+@dataclass(frozen=True)
+class Plan(Sequence[TrialTask]):
+    """Trials × arms, trial-major, drawn on demand: task i is trial i // arms of arm i % arms."""
+
+    spec: CampaignSpec
+    arms: tuple[Arm, ...]
+    peg_length_mm: tuple[float, ...]
+
+    def __len__(self) -> int:
+        return self.spec.trials * len(self.arms)
+
+    @overload
+    def __getitem__(self, index: int) -> TrialTask: ...
+    @overload
+    def __getitem__(self, index: slice) -> list[TrialTask]: ...
+    def __getitem__(self, index: int | slice) -> TrialTask | list[TrialTask]:
+        if isinstance(index, slice):
+            return [self[i] for i in range(*index.indices(len(self)))]
+        if index < 0:
+            index += len(self)
+        if not 0 <= index < len(self):
+            raise IndexError(f"task {index} of a plan of {len(self)}")
+        return self.task(index // len(self.arms), index % len(self.arms))
+
+    def __iter__(self) -> Iterator[TrialTask]:
+        for index in range(len(self)):
+            yield self[index]
+
+    def task(self, trial: int, arm_index: int) -> TrialTask:
+        """Trial `trial` of arm `arm_index`: every arm draws from the same stream, so arms whose errors agree
+        start from the same place."""
+        arm = self.arms[arm_index]
+        seed = trial_seed(self.spec.seed, trial)
+        error = sample_initial_error(arm.initial_error, error_rng(seed), trial,
+                                     peg_length_mm=self.peg_length_mm[arm_index])  # fmt: skip
+        strategy = arm.strategy.model_copy(update={"label": arm.label})
+        trace = trial in self.spec.trace_trials
+        return TrialTask(trial, seed, strategy, error, arm.scenario, self.spec.limits, trace, arm.variant)
+
+    def row_keys(self) -> Iterator[RowKey]:
+        """Every task's row key, in order, without drawing a start."""
+        for trial in range(self.spec.trials):
+            for arm in self.arms:
+                yield trial, arm.label, arm.variant
+
+    def remaining(self, done: set[RowKey]) -> Iterator[TrialTask]:
+        """The tasks whose rows are not in `done`, drawn one at a time."""
+        for index, key in enumerate(self.row_keys()):
+            if key not in done:
+                yield self[index]
+
+    def representatives(self) -> list[TrialTask]:
+        """Trial 0 of each arm: what an executor checks before it runs anything (each arm's model files)."""
+        return [self.task(0, a) for a in range(len(self.arms))] if self.spec.trials else []
+
+
+def plan(spec: CampaignSpec, *, strategies: list[str] | None = None) -> Plan:
     """Trials × arms, trial-major; trial i's starting error is drawn once per arm from the same stream."""
     chosen = select_strategies(spec, strategies)
-    arms = [arm for arm in spec.arms() if arm.label in chosen]
-    peg_mm = {arm.label: SCENES.get(arm.scenario.scene).facts(arm.scenario).peg_length_m * 1e3 for arm in arms}
-    tasks = []
-    for trial in range(spec.trials):
-        seed = trial_seed(spec.seed, trial)
-        trace = trial in spec.trace_trials
-        for arm in arms:  # every arm draws from the same stream: the same start wherever their errors agree
-            error = sample_initial_error(arm.initial_error, error_rng(seed), trial, peg_length_mm=peg_mm[arm.label])
-            strategy = arm.strategy.model_copy(update={"label": arm.label})
-            tasks.append(TrialTask(trial, seed, strategy, error, arm.scenario, spec.limits, trace, arm.variant))
-    return tasks
+    arms = tuple(arm for arm in spec.arms() if arm.label in chosen)
+    peg_mm = tuple(SCENES.get(arm.scenario.scene).facts(arm.scenario).peg_length_m * 1e3 for arm in arms)
+    return Plan(spec, arms, peg_mm)
 
 
 def select_strategies(spec: CampaignSpec, names: list[str] | None) -> list[str]:

@@ -216,7 +216,7 @@ def test_ctrl_c_during_start_up_is_a_clean_exit(write_campaign, tmp_path: Path) 
     interrupt passed through an embedded interpreter call by SIGINT itself rather than by the exit code: to a
     shell both read as 130.
     """
-    campaign = str(write_campaign(small_campaign()))
+    campaign = str(write_campaign(small_campaign(trials=40)))  # long enough that no delay lands after the run
     for delay in (0.25, 0.4, 0.7):
         out = str(tmp_path / f"run-{delay}")
         process = subprocess.Popen([sys.executable, "-m", "pih", "run", "campaign", campaign, "--out", out],
@@ -278,3 +278,42 @@ def test_train_renders_frames_and_writes_the_net_with_its_card(tmp_path: Path) -
     card = json.loads(net.with_suffix(".json").read_text())
     assert card["kind"] == "pih.segmentation_model" and card["dataset"]["train_images"] == 6
     assert "held-out mean IoU" in result.stdout
+
+
+def test_validate_takes_a_shipped_campaigns_name_and_warns_once_per_missing_model(tmp_path: Path) -> None:
+    empty = tmp_path / "models"
+    empty.mkdir()
+    result = runner.invoke(app, ["validate", "quickstart"])
+    assert result.exit_code == 0 and "ok: " in result.stdout and "quickstart.yaml" in result.stdout
+    campaigns = REPO / "campaigns"
+    result = runner.invoke(app, ["validate", str(campaigns / "huang_circular.yaml"),
+                                 str(campaigns / "huang_sensor_bias.yaml"), "--models", str(empty)])  # fmt: skip
+    assert result.exit_code == 0, result.output
+    warnings = [line for line in result.stderr.splitlines() if line.startswith("warning:")]
+    assert len(warnings) == 3, warnings  # three models, two campaigns each: one line per model
+    ga = f"warning: {empty / 'huang_circular' / 'ga_svm.skops'} is not trained yet (named at {campaigns}/huang_circular"
+    assert ga in result.stderr and f", {campaigns}/huang_sensor_bias.yaml:" in result.stderr
+    assert all("train it with: pih train configs/training/huang_circular.yaml" in w for w in warnings)
+
+
+def test_the_top_level_help_lists_commands_in_the_order_a_user_meets_them() -> None:
+    lines = runner.invoke(app, ["--help"]).stdout.split("Commands:")[1].splitlines()
+    names = [line.split()[0] for line in lines if line.startswith("  ") and not line.startswith("   ")]
+    assert names == ["run", "report", "check", "compare", "validate", "list", "train", "bench", "schema"]
+
+
+def test_help_texts_say_what_their_options_are_about() -> None:
+    assert "above the training file" in " ".join(runner.invoke(app, ["train", "--help"]).stdout.split())
+    options = " ".join(runner.invoke(app, ["list", "--help"]).stdout.split("Options:")[1].split())
+    assert "campaign file" not in options and "the project the current directory is in" in options
+    schema = runner.invoke(app, ["schema", "--help"]).stdout
+    assert "\n  pih schema --out pih-campaign.schema.json\n" in schema  # the example's tokens are never broken
+
+
+def test_a_replayed_trace_says_what_draws_it(write_campaign, tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    assert runner.invoke(app, ["run", "campaign", str(write_campaign(small_campaign(trials=1))), "--out",
+                               str(out)]).exit_code == 0  # fmt: skip
+    result = runner.invoke(app, ["run", "trial", str(out), "--trial", "0", "--strategy", "Archimedes spiral",
+                                 "--trace"])  # fmt: skip
+    assert result.exit_code == 0 and f"pih report {out} draws it with the run's figures" in result.stderr

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.util
 from pathlib import Path
 
 import pytest
@@ -13,6 +14,7 @@ from pih.load import load_campaign
 from tests.conftest import REPO, small_campaign
 
 runner = CliRunner()
+VISION = all(importlib.util.find_spec(m) is not None for m in ("cv2", "jax", "optax", "equinox"))
 
 
 def run_and_expect_input_error(campaign: Path, tmp_path: Path, *fragments: str) -> str:
@@ -30,21 +32,31 @@ def test_every_shipped_campaign_validates(monkeypatch: pytest.MonkeyPatch) -> No
     monkeypatch.chdir(REPO)
     for path in sorted((REPO / "campaigns").glob("*.yaml")):
         warnings: list[str] = []
-        spec = load_campaign(path, warnings=warnings)
+        try:
+            spec = load_campaign(path, warnings=warnings)
+        except InputError as exc:  # the square stage, without the vision extra: refused, naming what to install
+            if VISION or 'from the vision extra: pip install -e ".[vision]"' not in str(exc):
+                raise
+            continue
         assert spec.trials >= 1 and spec.strategies
         for warning in warnings:
-            assert warning.startswith(f"{path}:") and "train it with: pih train configs/training/" in warning
+            text = str(warning)
+            assert text.startswith(f"{path}:") and "train it with: pih train configs/training/" in text
 
 
 def test_validate_of_the_shipped_campaigns_exits_0_on_a_fresh_clone(monkeypatch, tmp_path: Path) -> None:
     """Untrained models warn (exit 0) and --strict makes them errors; the models folder here is empty."""
+    if not VISION:
+        pytest.skip("the square stage's campaigns need the vision extra")
     monkeypatch.chdir(REPO)
     empty = tmp_path / "models"
     empty.mkdir()
     result = runner.invoke(app, ["validate", "campaigns/", "--models", str(empty)])
     assert result.exit_code == 0, result.output
     assert result.stdout.count("ok") == len(list((REPO / "campaigns").glob("*.yaml")))
-    assert "warning: campaigns/huang_circular.yaml:" in result.stderr and "pih train" in result.stderr
+    assert "is not trained yet (named at campaigns/huang_circular.yaml:" in result.stderr
+    assert "pih train" in result.stderr
+    assert len([line for line in result.stderr.splitlines() if line.startswith("warning:")]) == 4  # one per model
     assert f"--models {empty}" in result.stderr  # the training command writes where the campaign will look
     strict = runner.invoke(app, ["validate", "campaigns/", "--models", str(empty), "--strict"])
     assert strict.exit_code == 2 and "huang_circular.yaml" in strict.stderr

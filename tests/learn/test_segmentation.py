@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pih.vision.segmenters import CLASSES
+pytest.importorskip("cv2")  # before the import below, which needs it: without the vision extra, skip
 
-pytest.importorskip("cv2")
+from pih.vision.segmenters import CLASSES
 
 
 def test_frames_are_labelled_by_the_camera_they_come_from(tiny_segnet) -> None:

@@ -54,7 +54,7 @@ def test_binary_decoding_covers_the_papers_range() -> None:
 
 def test_model_card_checks(tiny_models, tmp_path: Path) -> None:
     _, _, models = tiny_models
-    model = tmp_path / "m.joblib"
+    model = tmp_path / "m.skops"
     shutil.copy(models["ga"].path, model)
     with pytest.raises(MissingModel, match="has no card"):
         read_card(model)
@@ -64,8 +64,8 @@ def test_model_card_checks(tiny_models, tmp_path: Path) -> None:
     with pytest.raises(ModelFileError, match=r"does not match its card") as altered:
         read_card(model)
     assert not isinstance(altered.value, MissingModel) and altered.value.path == model
-    with pytest.raises(MissingModel, match=r"missing\.joblib not found"):
-        read_card(tmp_path / "missing.joblib")
+    with pytest.raises(MissingModel, match=r"missing\.skops not found"):
+        read_card(tmp_path / "missing.skops")
 
 
 def test_searches_are_deterministic(tiny_models) -> None:
@@ -114,7 +114,7 @@ def test_pih_train_through_the_cli(tmp_path: Path, monkeypatch: pytest.MonkeyPat
     result = CliRunner().invoke(app, ["train", str(path), "--models", str(tmp_path / "models"), "--jobs", "2"])
     assert result.exit_code == 0, result.output
     assert result.stdout.strip().splitlines()[-1] == str(tmp_path / "models" / "minute")
-    assert {p.name for p in (tmp_path / "models" / "minute").glob("*.joblib")} == {
-        "ga_svm.joblib", "pso_svm.joblib", "grid_svm.joblib"
+    assert {p.name for p in (tmp_path / "models" / "minute").glob("*.skops")} == {
+        "ga_svm.skops", "pso_svm.skops", "grid_svm.skops"
     }  # fmt: skip
     assert "F/T samples" in result.stderr and "100/100" in result.stderr and "GA generations" in result.stderr

@@ -30,3 +30,31 @@ def test_rows_drawn_from_other_starts_are_not_paired() -> None:
         row["initial_error"] = {"x_mm": 9.0}
     result = compare_runs(before, after)
     assert result.other_starts == 5 and result.arms[0].paired == 15
+
+
+def test_runs_of_campaigns_that_differ_say_which_keys_first_and_unfinished_runs_are_named(
+    write_campaign, tmp_path
+) -> None:
+    import yaml
+    from typer.testing import CliRunner
+
+    from pih.cli import app
+    from tests.conftest import small_campaign
+
+    runner = CliRunner()
+    one = write_campaign(yaml.safe_dump(small_campaign(trials=2)), "one.yaml")
+    other = write_campaign(yaml.safe_dump(small_campaign(trials=2, limits={"time_budget_s": 9.0})), "two.yaml")
+    for path, out in ((one, "a"), (other, "b")):
+        assert runner.invoke(app, ["run", "campaign", str(path), "--out", str(tmp_path / out)]).exit_code == 0
+    result = runner.invoke(app, ["compare", str(tmp_path / "a"), str(tmp_path / "b")])
+    assert result.exit_code == 0, result.output
+    assert "note: the two runs' campaigns differ besides the seed: limits.time_budget_s: 10.0 → 9.0" in result.stderr
+    assert "The two runs' campaigns differ in 1 key(s) besides the seed:\n\n- limits.time_budget_s: 10.0 → 9.0" in (
+        result.stdout
+    )
+    manifest = tmp_path / "b" / "manifest.json"
+    manifest.write_text(manifest.read_text().replace('"status": "complete"', '"status": "running"'))
+    result = runner.invoke(app, ["compare", str(tmp_path / "a"), str(tmp_path / "a"), "--csv"])
+    assert "note:" not in result.stderr and "warning" not in result.stderr  # the same run: nothing to say
+    result = runner.invoke(app, ["compare", str(tmp_path / "a"), str(tmp_path / "b"), "--csv"])
+    assert f"warning: {tmp_path / 'b'} is not finished (status running)" in result.stderr

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import re
 import xml.etree.ElementTree as ET
 
 import pytest
+from pydantic import ValidationError
 
-from pih.config.expect import Blessed, ExpectSpec, in_band
+from pih.config.expect import ArmExpectation, Blessed, ExpectSpec, in_band
 from pih.report.bless import blessed_expect
 from pih.report.expectations import (
     check_run,
@@ -14,11 +16,14 @@ from pih.report.expectations import (
     exact_result,
     judge_comparison,
     portable_campaign_hash,
+    reference_paired_results,
 )
 from pih.report.junit import junit_xml
 from pih.report.view import RunView
 
 CODE = {"version": "0.1.0", "commit": "abc", "dirty": False, "source_sha256": "f00d"}
+MACHINE = {"machine": "x86_64", "cpu": "GenuineIntel family 6 model 85 Xeon", "flags": ["avx", "avx2", "fma"],
+           "blas": "scipy-openblas 0.3.31 Haswell", "libc": "glibc 2.36", "hash": "0123456789abcdef"}  # fmt: skip
 
 
 def make_run(outcomes: dict[str, list[tuple[bool, float]]], *, seed: int = 3) -> RunView:
@@ -36,6 +41,7 @@ def make_run(outcomes: dict[str, list[tuple[bool, float]]], *, seed: int = 3) ->
         "seed": seed,
         "code": CODE,
         "versions": {"mujoco": "4.0.1", "numpy": "2.4.6"},
+        "float_identity": MACHINE,
         "paths": {"models": "/somewhere/models"},
         "finished": "2026-12-15T00:00:00+00:00",
     }
@@ -103,6 +109,92 @@ def test_exact_mode_applies_only_to_the_reference_code_campaign_and_libraries() 
     assert portable_campaign_hash(moved) == portable_campaign_hash(reference.manifest)
 
 
+def test_exact_mode_needs_the_reference_machine_floating_point() -> None:
+    reference = make_run({"fast": FAST, "slow": SLOW})
+    stamp = Blessed.model_validate(blessed_expect(reference, run="r", rows_file="r.jsonl", comparisons=[])["blessed"])
+    assert stamp.float_identity == MACHINE
+    avx512 = {**MACHINE, "flags": ["avx", "avx2", "avx512f", "fma"], "cpu": "AuthenticAMD family 25 EPYC",
+              "hash": "fedcba9876543210"}  # fmt: skip
+    blocker = exact_mode_blocker(dict(reference.manifest, float_identity=avx512), stamp)
+    assert blocker.startswith("this machine's floating point differs from the reference's (")
+    assert "+avx512f" in blocker and "EPYC" in blocker
+    old = {k: v for k, v in reference.manifest.items() if k != "float_identity"}  # a manifest from before the record
+    assert "unknown" in exact_mode_blocker(old, stamp)
+    unblessed = stamp.model_copy(update={"float_identity": None})
+    assert "unknown" in exact_mode_blocker(reference.manifest, unblessed)
+
+
+def shifted(trials: list[tuple[bool, float]], by: float) -> list[tuple[bool, float]]:
+    """The same outcomes, each success `by` seconds later, with a little noise either way."""
+    return [(ok, t + by + (0.01 if i % 2 else -0.01)) if ok else (ok, t) for i, (ok, t) in enumerate(trials)]
+
+
+def test_a_paired_test_catches_a_slowdown_the_unpaired_band_lets_through() -> None:
+    reference = make_run({"fast": FAST, "slow": SLOW})
+    expect = blessed(reference)
+    run = make_run({"fast": shifted(FAST, 0.2), "slow": SLOW})  # 0.2 s slower on every start: inside the band
+    bands = {r.name: r for r in check_run(run, expect, reference=reference)}
+    assert bands["fast: mean time of successes"].passed
+    assert "(unpaired)" in bands["fast: mean time of successes"].detects
+    paired = {r.name: r for r in reference_paired_results("synthetic", run.rows, reference.rows, expect,
+                                                          confidence=0.99)}  # fmt: skip
+    assert not paired["fast: paired time (t)"].passed
+    assert paired["fast: paired time (t)"].detail == "the run is slower than the reference on the same starts"
+    assert paired["slow: paired time (t)"].passed and paired["slow: paired time (t)"].detects.startswith(
+        "a shift of ±0 s"
+    )
+    half = float(paired["fast: paired time (t)"].detects.split("±")[1].split(" s")[0])
+    assert 0 < half < 0.02  # the noise, not the spread of times between starts, sets what the paired test sees
+
+
+def test_mcnemar_against_the_reference_needs_seven_lost_trials_at_99_percent() -> None:
+    reference = make_run({"fast": FAST, "slow": SLOW})
+    expect = blessed(reference)
+    six = [(False, 60.0)] * 6 + FAST[6:]  # 6 of the 18 successes lost: ½⁶ = 0.016, not shown at α = 0.01
+    seven = [(False, 60.0)] * 7 + FAST[7:]  # ½⁷ = 0.0078: shown
+    for trials, passed in ((six, True), (seven, False)):
+        run = make_run({"fast": trials, "slow": SLOW})
+        results = reference_paired_results("synthetic", run.rows, reference.rows, expect, confidence=0.99)
+        result = {r.name: r for r in results}["fast: paired success (McNemar)"]
+        assert result.passed is passed
+        assert result.detects == "7 lost of 20 (35.0 %), none gained"
+    few = make_run({"fast": [(True, 5.0)] * 5 + [(False, 60.0)] * 15, "slow": SLOW})
+    result = reference_paired_results("synthetic", few.rows, few.rows, blessed(few), confidence=0.99)[0]
+    assert result.detects == "no loss: it takes 7 lost, the reference has 5 successes"
+
+
+def test_a_paired_check_pairs_only_the_same_starts() -> None:
+    reference = make_run({"fast": FAST, "slow": SLOW})
+    other = make_run({"fast": [(False, 60.0)] * 20, "slow": SLOW})
+    for row in other.rows:
+        row["seed"] += 1  # other starts: nothing pairs, nothing is shown
+    results = reference_paired_results("synthetic", other.rows, reference.rows, blessed(reference), confidence=0.99)
+    assert all(r.passed for r in results)
+    assert results[0].value.startswith("0/0 vs the reference's 0/0")
+    rounded = make_run({"fast": FAST, "slow": SLOW})
+    for row in rounded.rows:  # another machine's libm rounds a derived error otherwise: still the same start
+        row["initial_error"]["x_mm"] = row["initial_error"]["x_mm"] * (1 + 2e-16) + 1e-17
+    results = reference_paired_results("synthetic", rounded.rows, reference.rows, blessed(reference), confidence=0.99)
+    assert results[0].value.startswith("18/20 vs the reference's 18/20")
+
+
+@pytest.mark.parametrize(
+    ("bands", "message"),
+    [
+        ({"success_rate": [1.5, 2.0]}, "a rate lies in [0, 1]"),
+        ({"success_rate": [-0.1, 0.5]}, "a rate lies in [0, 1]"),
+        ({"success_rate": [float("nan"), float("nan")]}, "finite"),
+        ({"mean_time_s": [float("-inf"), float("inf")]}, "finite"),
+        ({"mean_time_s": [-1.0, 2.0]}, "a time is not negative"),
+        ({"mean_time_s": [3.0, 2.0]}, "low is above high"),
+        ({"accuracy_min": 1.2}, "less than or equal to 1"),
+    ],
+)
+def test_a_band_is_finite_ordered_and_in_its_figure_range(bands: dict, message: str) -> None:
+    with pytest.raises(ValidationError, match=re.escape(message)):
+        ArmExpectation.model_validate(bands)
+
+
 def test_exact_mode_lists_the_trials_and_fields_that_changed() -> None:
     reference = make_run({"fast": FAST, "slow": SLOW})
     rows = [dict(r) for r in reference.rows]
@@ -111,7 +203,7 @@ def test_exact_mode_lists_the_trials_and_fields_that_changed() -> None:
     rows[3]["wall_s"] = 9.0  # wall time never counts
     result = exact_result("synthetic", rows[:-1], reference.rows)
     assert not result.passed
-    assert "trial 3 'fast': time_s" in result.detail and "trial 19 'slow': missing" in result.detail
+    assert "trial 3 of 'fast': time_s" in result.detail and "trial 19 of 'slow': missing" in result.detail
 
 
 def test_junit_xml_has_one_case_per_expectation_and_the_failures() -> None:

@@ -7,7 +7,13 @@ import math
 import numpy as np
 import pytest
 
-from pih.report.paired import mcnemar_exact, paired_mean_difference_interval, paired_t_p
+from pih.report.paired import (
+    mcnemar_detectable_losses,
+    mcnemar_exact,
+    paired_mean_difference_interval,
+    paired_t_interval,
+    paired_t_p,
+)
 
 
 def test_mcnemar_matches_the_binomial_by_hand() -> None:
@@ -45,3 +51,20 @@ def test_paired_bootstrap_interval_holds_the_shift() -> None:
     low, high = paired_mean_difference_interval(a, b, seed=1)
     assert low < 1.0 < high and high - low < 0.3
     assert paired_mean_difference_interval(a, b, seed=1) == (low, high)  # seeded: the same interval again
+
+
+def test_the_fewest_lost_trials_mcnemar_shows() -> None:
+    # one-sided p of k losses and no gains is ½^k: ½⁶ = 0.0156, ½⁷ = 0.0078; ½⁴ = 0.0625, ½⁵ = 0.031
+    assert mcnemar_detectable_losses(alpha=0.01) == 7
+    assert mcnemar_detectable_losses(alpha=0.05) == 5
+    seven, six = (np.array([0] * k + [1] * (20 - k), bool) for k in (7, 6))
+    assert mcnemar_exact(seven, np.ones(20, bool), alternative="less").p_value < 0.01
+    assert mcnemar_exact(six, np.ones(20, bool), alternative="less").p_value >= 0.01
+
+
+def test_paired_t_interval_half_width() -> None:
+    # mean −1.875, s = 0.854 on 4 pairs: t(0.995, 3) = 5.841, half-width 5.841 × 0.854 / 2 = 2.494
+    mean, half = paired_t_interval(np.array([-1.0, -2.0, -1.5, -3.0]), confidence=0.99)
+    assert mean == pytest.approx(-1.875) and half == pytest.approx(2.494, abs=1e-3)
+    assert paired_t_interval(np.full(5, 0.3), confidence=0.99) == (pytest.approx(0.3), 0.0)
+    assert math.isnan(paired_t_interval(np.array([1.0]), confidence=0.99)[1])

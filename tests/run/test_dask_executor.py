@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -24,11 +25,11 @@ from pih.config import StrategySpec
 from pih.errors import ExecutorFailed, InputError
 from pih.load import load_campaign
 from pih.run import dask_executor
-from pih.run.dask_executor import DaskExecutor, WorkerFilesDiffer, run_task
+from pih.run.dask_executor import DaskExecutor, run_task
 from pih.run.runner import CampaignInterrupted, run_campaign
 from pih.store import RunDirectory
-from pih.trial import TrialTask
-from tests.conftest import REPO, small_campaign
+from pih.trial import TrialResult, TrialTask
+from tests.conftest import REPO, contract_row, small_campaign
 from tests.run.test_runner import comparable
 
 distributed = pytest.importorskip("distributed")
@@ -101,7 +102,7 @@ def test_address_needs_an_executor_that_takes_it(campaign: Path, tmp_path: Path)
 
 
 def test_model_files_are_hashed_with_their_card_and_checked_on_the_worker(tmp_path: Path) -> None:
-    model, card = tmp_path / "m.joblib", tmp_path / "m.json"
+    model, card = tmp_path / "m.skops", tmp_path / "m.json"
     model.write_bytes(b"model")
     card.write_text("{}")
     strategy = StrategySpec(name="position_vector", params={"classifier": str(model)})
@@ -110,14 +111,15 @@ def test_model_files_are_hashed_with_their_card_and_checked_on_the_worker(tmp_pa
     executor._hashes = {}
     files = executor.files_of(task)
     assert [path for path, _ in files] == [str(model), str(card)]
-    assert run_task(len, [1, 2], files) == 2
+    row = contract_row(0, "a")
+    assert run_task(lambda task: TrialResult(row), task, files) == ("ok", json.dumps(row), ())
     model.write_bytes(b"other model")
     dask_executor._CHECKED.clear()
-    with pytest.raises(WorkerFilesDiffer, match=rf"{model} differs \(SHA-256 [0-9a-f]{{12}}, the campaign's"):
-        run_task(len, [1, 2], files)
+    kind, why = run_task(len, [1, 2], files)  # on the worker: plain data, never an exception
+    assert kind == "files" and re.search(rf"{model} differs \(SHA-256 [0-9a-f]{{12}}, the campaign's", why)
     model.unlink()
-    with pytest.raises(WorkerFilesDiffer, match=rf"{model} not found"):
-        run_task(len, [1, 2], files)
+    kind, why = run_task(len, [1, 2], files)
+    assert kind == "files" and f"{model} not found" in why
 
 
 @pytest.mark.slow  # the shared LocalCluster (2 s) and a run on it
@@ -129,8 +131,8 @@ def test_rows_through_an_address_equal_serial_and_workers_are_checked(
     assert comparable(summary.rows) == serial_rows and comparable(run.read_rows()[0]) == serial_rows
     executor = DaskExecutor(2, address=cluster[0].scheduler_address)
     try:
-        executor.files_of = lambda task: ((str(tmp_path / "absent.joblib"), "0" * 64),)  # type: ignore[method-assign]
-        with pytest.raises(InputError, match=r"2 problem\(s\).*absent.joblib not found"):
+        executor.files_of = lambda task: ((str(tmp_path / "absent.skops"), "0" * 64),)  # type: ignore[method-assign]
+        with pytest.raises(InputError, match=r"2 problem\(s\).*absent.skops not found"):
             executor.prepare([object()])
     finally:
         executor.close()

@@ -87,7 +87,7 @@ def test_a_variant_that_changes_what_a_model_was_trained_on_is_refused(write_cam
     _, _, models = tiny_models
     strategy = {"name": "position_vector", "params": {"classifier": str(models["ga"].path)}}
     data = small_campaign(scenario="keyed_60mm", strategies=[strategy], reference=None)
-    load_campaign(write_campaign(data))  # the model matches the campaign's own scenario
+    load_campaign(write_campaign(data), models=models["ga"].path.parent)  # the model matches the campaign's scenario
     data["variants"] = [{"name": "same"}, {"name": "slippery", "scenario": {"geometry": {"friction": 0.1}}}]
     with pytest.raises(InputError, match=r"variants\[1\] \('slippery'\).*pih train"):
-        load_campaign(write_campaign(data))
+        load_campaign(write_campaign(data), models=models["ga"].path.parent)

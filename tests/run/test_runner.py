@@ -29,7 +29,7 @@ def comparable(rows: list[dict]) -> list[dict]:
 
 @pytest.fixture(scope="module")
 def serial_rows(tmp_path_factory) -> list[dict]:
-    os.environ.setdefault("PIH_CONFIGS", str(Path(__file__).resolve().parents[1] / "configs"))
+    os.environ.setdefault("PIH_CONFIGS", str(Path(__file__).resolve().parents[2] / "configs"))
     folder = tmp_path_factory.mktemp("serial")
     path = folder / "c.yaml"
     path.write_text(json.dumps(small_campaign()))

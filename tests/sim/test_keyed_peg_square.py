@@ -96,7 +96,7 @@ def test_the_sixth_joint_holds_its_angle_against_the_pressed_key(scenario) -> No
 def test_the_key_face_label_is_where_the_geometry_projects(scenario) -> None:
     pytest.importorskip("cv2")
     rig, robot, _ = pressed(scenario, deflection_deg=40.0, hold_s=0.0)
-    camera = robot.cameras["end_camera"]
+    camera = robot._cameras["end_camera"]
     labels = camera.labels(rig.data)
     face = labels == rig.model.geom(KEY_FACE).id
     assert face.sum() > 1000

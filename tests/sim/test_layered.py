@@ -107,13 +107,13 @@ def test_offset_beyond_clearance_rests_on_the_ring() -> None:
 
 def test_free_motion_spiral_is_not_a_detection() -> None:
     rig, robot = placed()
-    robot.target_pos[0, 2] += 0.05  # the task part 50 mm up: nothing to touch
+    robot._target_pos[0, 2] += 0.05  # the task part 50 mm up: nothing to touch
     rig.run(500)
     path = paper_spiral(pitch_m=1 * MM, speed_m_s=10 * MM, dt_s=rig.dt, duration_s=3.0)
     forces: list[float] = []
     detected = robot.search({TASK: path}, threshold_n=DETECT_N, hole="ring",
                             until=lambda: forces.append(robot.lateral_force()) or False)  # fmt: skip
-    assert detected is False and robot.detected_at_s is None
+    assert detected is False and robot._detected_at_s is None
     assert len(forces) == len(path)
     # only the sensor's filtered noise (0.3 N σ through 30 Hz: ~0.1 N) and the peg's inertia (1 kg x v²/ρ, under
     # 0.2 N) remain: measured at most 0.66 N; 2 N is also above the 0.3 x 5 N sliding friction of a real contact
@@ -159,11 +159,11 @@ def test_moving_across_the_bore_drops_through_and_detects_at_the_edge(azimuth_de
     assert dropped_at, "detected before the peg dropped into the ring"
     # the peg drops once its offset falls under c (measured 0.18 s in), and the detection follows when it is
     # pressed against the far wall (measured 0.41-0.84 s in)
-    assert dropped_at[0] < robot.detected_at_s < start + 1.5
+    assert dropped_at[0] < robot._detected_at_s < start + 1.5
     # at the wall the peg is off the axis by c, less the ring's compliance and tilt, and at most c plus the
     # polygon error: measured 0.93-0.99 mm across azimuths against the 1.096 mm success radius
-    assert 0.8 * MM < robot.detected_offset_m <= rig.facts.success_radius_m
-    assert robot.measurements()["detected_offset_mm"] == pytest.approx(robot.detected_offset_m / MM)
+    assert 0.8 * MM < robot._detected_offset_m <= rig.facts.success_radius_m
+    assert robot.measurements()["detected_offset_mm"] == pytest.approx(robot._detected_offset_m / MM)
 
 
 # -------------------------------------------------------------------------------------------------------- ground truth

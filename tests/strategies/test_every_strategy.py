@@ -36,7 +36,7 @@ def strategy_setup(name: str, tiny_models) -> dict:
 def test_strategy_runs_valid_and_reruns_identically(name: str, write_campaign, tiny_models) -> None:
     # a 3 s budget bounds the slow ones (CaR at 0.1 ms steps); a budget stop is an ordinary `ok` row
     data = small_campaign(trials=1, reference=None, limits={"time_budget_s": 3.0}, **strategy_setup(name, tiny_models))
-    task = plan(load_campaign(write_campaign(data)))[0]
+    task = plan(load_campaign(write_campaign(data), models=tiny_models[2]["ga"].path.parent))[0]
     first, second = run_trial(task).row, run_trial(task).row
     assert first["status"] == "ok", first["reason"]  # an invalid or error row fails the strategy
     clearance_mm = SCENES.get(task.scenario.scene).facts(task.scenario).radial_clearance_m / 1e-3

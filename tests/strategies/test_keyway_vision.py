@@ -52,7 +52,7 @@ def test_the_learned_detector_runs_end_to_end_and_its_card_validates(write_campa
     assert net.card["kind"] == "pih.segmentation_model" and net.card["dataset"]["train_images"] == 6
     strategy = {"from": "square_vision_learned", "params": {"segmentation": str(net.path)}}
     data = square_campaign(strategy, deflection=(20.0, 30.0))
-    row = run_trial(plan(load_campaign(write_campaign(data)))[0]).row
+    row = run_trial(plan(load_campaign(write_campaign(data), models=net.path.parent))[0]).row
     assert row["status"] == "ok", row["reason"]  # a barely trained net may miss the key: an ordinary failure
     assert row["detector"] == "learned"
 
@@ -65,4 +65,4 @@ def test_a_learned_net_trained_on_another_scenario_is_refused(write_campaign, ti
     data = square_campaign(strategy, deflection=(20.0, 30.0))
     data["scenario"] = {"from": "keyed_60mm_square", "geometry": {"friction": 0.25}}
     with pytest.raises(ModelFileError, match="trained on another scenario"):
-        load_campaign(write_campaign(data))
+        load_campaign(write_campaign(data), models=net.path.parent)

@@ -24,7 +24,7 @@ def pv_campaign(model_path: str, **overrides) -> dict:
 
 def test_steps_toward_the_hole_and_finds_it(tiny_models, write_campaign) -> None:
     _, _, models = tiny_models
-    task = plan(load_campaign(write_campaign(pv_campaign(str(models["ga"].path)))))[0]
+    task = plan(load_campaign(write_campaign(pv_campaign(str(models["ga"].path))), models=models["ga"].path.parent))[0]
     # a start in the middle of sector 0 of the large domain: hole at θ = 22.5°, 0.45 mm away
     x, y = -0.45 * math.cos(math.radians(22.5)), -0.45 * math.sin(math.radians(22.5))
     row = run_trial(dataclasses.replace(task, initial_error={"x_mm": x, "y_mm": y})).row
@@ -39,7 +39,8 @@ def test_steps_toward_the_hole_and_finds_it(tiny_models, write_campaign) -> None
 def test_model_trained_on_another_scenario_is_refused(tiny_models, write_campaign, tmp_path) -> None:
     _, _, models = tiny_models
     data = pv_campaign(str(models["ga"].path), scenario={"from": "keyed_60mm", "geometry": {"friction": 0.5}})
-    result = CliRunner().invoke(app, ["run", "campaign", str(write_campaign(data)), "--out", str(tmp_path / "r")])
+    args = ["run", "campaign", str(write_campaign(data)), "--out", str(tmp_path / "r")]
+    result = CliRunner().invoke(app, [*args, "--models", str(models["ga"].path.parent)])
     assert result.exit_code == 2 and "was trained on another scenario: 'keyed_60mm' with hash" in result.stderr
     assert not (tmp_path / "r").exists()
 
@@ -50,11 +51,12 @@ def test_missing_model_is_a_warning_that_names_the_campaign_and_the_training(
     from tests.conftest import REPO
 
     monkeypatch.chdir(REPO)
-    path = write_campaign(pv_campaign("huang_circular/no_such_svm.joblib"))
-    expected = "no_such_svm.joblib not found; train it with: pih train configs/training/huang_circular.yaml"
+    path = write_campaign(pv_campaign("huang_circular/no_such_svm.skops"))
+    expected = "no_such_svm.skops not found; train it with: pih train configs/training/huang_circular.yaml"
     result = CliRunner().invoke(app, ["validate", str(path)])
     assert result.exit_code == 0, result.output
-    assert f"warning: {path}:" in result.stderr and "strategies[0]" in result.stderr and expected in result.stderr
+    assert f"(named at {path}:" in result.stderr and expected.split(" not found")[0] in result.stderr
+    assert "train it with: pih train configs/training/huang_circular.yaml" in result.stderr
     strict = CliRunner().invoke(app, ["validate", "--strict", str(path)])
     assert strict.exit_code == 2 and expected in strict.stderr
     run = CliRunner().invoke(app, ["run", "campaign", str(path), "--out", str(tmp_path / "r")])

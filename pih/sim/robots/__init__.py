@@ -36,7 +36,7 @@ class Robot(ABC):
     optional_features: ClassVar[dict[str, str]] = {}  # feature -> what the scene must build for it
 
     def __init__(self, rig: Rig, params: RobotParams, sensors: dict[str, Sensor]) -> None:
-        self.rig = rig
+        self._rig = rig
         self.params = params
 
     @classmethod
@@ -56,7 +56,7 @@ class Robot(ABC):
     @property
     def notes(self) -> dict[str, Any]:
         """The strategy's running notes (its own row fields), kept even when a stop ends the trial."""
-        return self.rig.notes
+        return self._rig.notes
 
 
 ROBOTS: Registry[Robot] = Registry("robot", "pih.robots")

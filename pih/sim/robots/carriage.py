@@ -198,11 +198,11 @@ class Carriage(Robot):
 
     def __init__(self, rig: Rig, params: CarriageParams, sensors: dict[str, Sensor]) -> None:
         super().__init__(rig, params, sensors)
-        self.sensor = WrenchSensor.named(sensors, params.wrench_sensor, reader="the carriage")
-        self.model, self.data = rig.model, rig.data
+        self._sensor = WrenchSensor.named(sensors, params.wrench_sensor, reader="the carriage")
+        self._model, self._data = rig.model, rig.data
         self.facts = rig.facts
         self.dt = rig.dt
-        m = self.model
+        m = self._model
         self._qx, self._qy, self._qz = (m.joint(n).qposadr[0] for n in SLIDES)
         self._servo = (m.actuator(SERVO["x"]).id, m.actuator(SERVO["y"]).id)
         self._feed = (m.actuator(FEED["x"]).id, m.actuator(FEED["y"]).id)
@@ -214,10 +214,10 @@ class Carriage(Robot):
         self._spin = m.actuator(SPIN_DRIVE).id if SPIN_DRIVE in names else None
         self._turn = m.actuator(TURN_SERVO).id if TURN_SERVO in names else None
         self._turn_q = m.joint(TURN).qposadr[0] if self._turn is not None else None
-        self.cameras = {n: s for n, s in sensors.items() if isinstance(s, Camera)}
+        self._cameras = {n: s for n, s in sensors.items() if isinstance(s, Camera)}
         self._tip = m.site("tip").id
         self._hold_z = _uncompensated_weight_z(m)
-        self.contact_z: float | None = None
+        self._contact_z: float | None = None
         self._z_hold: float | None = None  # carriage height held by position control, or None (force control)
         self._z_hold_effort = 0.0  # the press effort when the hold began: the servo's feed-forward
         columns = ("cmd_x_m", "cmd_y_m", "x_m", "y_m", "z_m", "spin_rad_s")
@@ -249,7 +249,7 @@ class Carriage(Robot):
         weight (sideways when horizontal or tilted); the mount is then moved so the settled tip is at (x, y),
         as a robot taught the hole with that tool in hand would be: the offset is the peg's, not the mount's.
         """
-        rig, d = self.rig, self.data
+        rig, d = self._rig, self._data
         d.qpos[[self._qx, self._qy, self._qz]] = (
             x_m,
             y_m,
@@ -263,7 +263,7 @@ class Carriage(Robot):
         if turn_deg:
             d.ctrl[self._require_turn()] = d.qpos[self._turn_q] = math.radians(turn_deg)
         self._set_press(0.0)
-        mujoco.mj_forward(self.model, d)
+        mujoco.mj_forward(self._model, d)
         rig.settle()
         sag = np.array([x_m, y_m]) - self.true_offset()
         if np.hypot(*sag) > _TAUGHT_TOLERANCE_M:  # a soft tool hangs off its mount: teach where the peg is
@@ -283,43 +283,43 @@ class Carriage(Robot):
     @property
     def time(self) -> float:
         """Simulated seconds since the strategy started."""
-        return self.rig.time
+        return self._rig.time
 
     def commanded_xy(self) -> np.ndarray:
         """Where the robot commands the peg tip in the plane (metres)."""
-        return self.data.ctrl[list(self._servo)].copy()
+        return self._data.ctrl[list(self._servo)].copy()
 
     def tip_z(self) -> float:
         """Height of the peg tip (the centre of its end face) in the world."""
-        return self.rig.tip_z()
+        return self._rig.tip_z()
 
     def axial_travel(self) -> float:
         """How far (m) the tip has moved along the insertion axis since contact was made."""
-        reference = self.facts.surface_z_m if self.contact_z is None else self.contact_z
+        reference = self.facts.surface_z_m if self._contact_z is None else self._contact_z
         return reference - self.tip_z()
 
     def wrench(self) -> np.ndarray:
         """The latest tared, filtered wrist reading (F in N, M in N·m about the sensor)."""
-        return self.sensor.reading.copy()
+        return self._sensor.reading.copy()
 
     def contact_point(self) -> tuple[float, float]:
         """Contact centroid on the tip plane from the current reading (see sensors.wrench.contact_point)."""
-        return contact_point(self.sensor.reading, lever_m=self.facts.sensor_height_m)
+        return contact_point(self._sensor.reading, lever_m=self.facts.sensor_height_m)
 
     def true_offset(self) -> tuple[float, float]:
         """Ground truth: the tip's true offset from the hole axis (m). For a strategy's records beside its own
         estimate (as the position vector's true domain), never to steer by."""
-        return self.rig.true_offset()
+        return self._rig.true_offset()
 
     def true_contact_state(self) -> dict[str, Any]:
         """Ground truth: where the peg's lowest rim point is, the contact type and whether the pivot circle
         passes within the clearance (sim.contact_state). For a strategy's records, never to steer by."""
-        return peg_contact_state(self.model, self.data, self.facts)
+        return peg_contact_state(self._model, self._data, self.facts)
 
     def mount_height(self) -> float:
         """The carriage's height (m): the robot's own encoder, which it knows, unlike the tip's height behind a
         flexible joint (paper 001, III-C: insertion "determined by the z-coordinate of the gripper")."""
-        return float(self.data.qpos[self._qz])
+        return float(self._data.qpos[self._qz])
 
     # ------------------------------------------------------------------ primitives
 
@@ -331,11 +331,11 @@ class Carriage(Robot):
         travel = self.params.approach_gap_mm * MM + _FREE_FALL_MARGIN_M
         steps = math.ceil(3 * travel / speed / self.dt)
         fell_below = self.facts.surface_z_m - _FREE_FALL_MARGIN_M
-        sensor = self.sensor
+        sensor = self._sensor
         touched = self._run(steps, until=lambda: sensor.reading[2] >= 0.5 * touch or self.tip_z() < fell_below)
         if not touched or self.tip_z() < fell_below:
             return False
-        self.contact_z = self.tip_z()
+        self._contact_z = self.tip_z()
         self.ramp_press(force_n)
         return True
 
@@ -353,9 +353,9 @@ class Carriage(Robot):
     def measure(self, window_s: float) -> np.ndarray:
         """Mean of the wrist readings over the next `window_s` (the press and position held)."""
         readings = []
-        for _ in range(max(1, round(window_s / self.sensor.period_s))):
-            self._run(self.sensor.every)
-            readings.append(self.sensor.reading)
+        for _ in range(max(1, round(window_s / self._sensor.period_s))):
+            self._run(self._sensor.every)
+            readings.append(self._sensor.reading)
         return np.mean(readings, axis=0)
 
     def settle_and_measure(self, force_n: float, until: Callable[[], bool] | None = None) -> np.ndarray | None:
@@ -386,7 +386,7 @@ class Carriage(Robot):
 
     def comply(self) -> None:
         """Re-centre the plane servo on where the peg actually is, so a caught peg is not dragged on."""
-        self._set_xy(self.data.qpos[self._qx], self.data.qpos[self._qy])
+        self._set_xy(self._data.qpos[self._qx], self._data.qpos[self._qy])
 
     def spin(self, speed_rad_s: float, duration_s: float, until: Callable[[], bool] | None = None) -> bool:
         """Turn the palm (and peg) about the peg axis at `speed_rad_s` (positive: counterclockwise seen from
@@ -397,51 +397,51 @@ class Carriage(Robot):
         ramp = min(steps, max(1, math.ceil(self.params.spin_ramp_s / self.dt)))
         try:
             for k in range(1, ramp + 1):  # a servo accelerates; a step in speed would kick the soft joint
-                self.data.ctrl[self._spin] = speed_rad_s * k / ramp
+                self._data.ctrl[self._spin] = speed_rad_s * k / ramp
                 if self._run(1, until=until):
                     return True
             return self._run(steps - ramp, until=until)
         finally:
-            self.data.ctrl[self._spin] = 0.0
+            self._data.ctrl[self._spin] = 0.0
 
     def turn_angle(self) -> float:
         """The sixth joint's angle (rad, counterclockwise seen from above): its encoder. Feature `turn`."""
         self._require_turn()
-        return float(self.data.qpos[self._turn_q])
+        return float(self._data.qpos[self._turn_q])
 
     def commanded_turn(self) -> float:
         """The sixth joint's commanded angle (rad). Feature `turn`."""
-        return float(self.data.ctrl[self._require_turn()])
+        return float(self._data.ctrl[self._require_turn()])
 
     def turn_to(self, angle_rad: float, speed_rad_s: float, until: Callable[[], bool] | None = None) -> bool:
         """Turn the sixth joint to `angle_rad` at constant commanded speed, under the present press; True if
         `until` fired first (the command then holds where the joint is). Feature `turn`."""
         actuator = self._require_turn()
-        ctrl = self.data.ctrl
+        ctrl = self._data.ctrl
         start = float(ctrl[actuator])
         steps = max(1, math.ceil(abs(angle_rad - start) / speed_rad_s / self.dt))
         for k in range(1, steps + 1):
             ctrl[actuator] = start + (angle_rad - start) * k / steps
             if self._run(1, until=until):
-                ctrl[actuator] = self.data.qpos[self._turn_q]
+                ctrl[actuator] = self._data.qpos[self._turn_q]
                 return True
         return False
 
     def capture(self, camera: str) -> Frame:
         """One frame of the camera sensor `camera`: the robot holds still for its exposure, then reads it.
         Feature `cameras`."""
-        if camera not in self.cameras:
-            raise KeyError(f"no camera sensor {camera!r}; the scenario's cameras: {', '.join(self.cameras) or 'none'}")
-        sensor = self.cameras[camera]
+        if camera not in self._cameras:
+            raise KeyError(f"no camera sensor {camera!r}; the scenario's cameras: {', '.join(self._cameras) or 'none'}")
+        sensor = self._cameras[camera]
         self._run(sensor.exposure_steps)
-        frame = sensor.capture(self.data, time_s=self.time)
-        self.rig.record_frame(frame)
+        frame = sensor.capture(self._data, time_s=self.time)
+        self._rig.record_frame(frame)
         return frame
 
     def commanded_tilt(self) -> np.ndarray:
         """The wrist's commanded tilt vector (rad): inclination times the unit vector of its azimuth. Feature
         `tilt`."""
-        tx, ty = self.data.ctrl[list(self._require_tilt())]
+        tx, ty = self._data.ctrl[list(self._require_tilt())]
         return np.array([ty, -tx])
 
     def tilt_to(self, tilt_vector_rad: np.ndarray, duration_s: float) -> None:
@@ -449,7 +449,7 @@ class Carriage(Robot):
         actuators = self._require_tilt()
         start = self.commanded_tilt()
         steps = max(1, math.ceil(duration_s / self.dt))
-        ctrl = self.data.ctrl
+        ctrl = self._data.ctrl
         for k in range(1, steps + 1):
             vx, vy = start + (np.asarray(tilt_vector_rad) - start) * k / steps
             ctrl[actuators[0]], ctrl[actuators[1]] = -vy, vx
@@ -457,11 +457,11 @@ class Carriage(Robot):
 
     def retract(self, distance_m: float, force_n: float, timeout_s: float) -> bool:
         """Pull the tool back along the insertion axis until the tip is `distance_m` above where it touched."""
-        reference = self.facts.surface_z_m if self.contact_z is None else self.contact_z
+        reference = self.facts.surface_z_m if self._contact_z is None else self._contact_z
         self._set_press(-force_n)
         done = self._run(math.ceil(timeout_s / self.dt), until=lambda: self.tip_z() >= reference + distance_m)
         self._set_press(0.0)
-        self.contact_z = None
+        self._contact_z = None
         return done
 
     def insert(self, force_n: float, timeout_s: float) -> bool:
@@ -477,13 +477,13 @@ class Carriage(Robot):
         A robot that pressed to a force and then stops keeps what the flexible joint stored: if the peg slips
         in, the joint extends and the axial reading falls toward its free value (paper 001, III-A, Fig. 10).
         """
-        self._z_hold = float(self.data.qpos[self._qz])
-        self._z_hold_effort = float(self.data.ctrl[self._press])
-        self.rig.add_control(self._hold_height_law)
+        self._z_hold = float(self._data.qpos[self._qz])
+        self._z_hold_effort = float(self._data.ctrl[self._press])
+        self._rig.add_control(self._hold_height_law)
 
     def press_force(self) -> float:
         """The axial force (N, toward the surface) the robot is commanding beyond holding the tool's weight."""
-        return self._hold_z - float(self.data.ctrl[self._press])
+        return self._hold_z - float(self._data.ctrl[self._press])
 
     # ------------------------------------------------------------------ stepping
 
@@ -500,21 +500,21 @@ class Carriage(Robot):
     def _set_press(self, force_n: float) -> None:
         if self._z_hold is not None:
             self._z_hold = None
-            self.rig.remove_control(self._hold_height_law)
-        self.data.ctrl[self._press] = self._hold_z - force_n
+            self._rig.remove_control(self._hold_height_law)
+        self._data.ctrl[self._press] = self._hold_z - force_n
 
     def _set_xy(self, x_m: float, y_m: float) -> None:
-        ctrl = self.data.ctrl
+        ctrl = self._data.ctrl
         ctrl[self._servo[0]], ctrl[self._servo[1]] = x_m, y_m
         ctrl[self._feed[0]] = ctrl[self._feed[1]] = 0.0
 
     def _hold_height_law(self) -> None:
         """Control hook while holding: a stiff height servo with the press effort as feed-forward."""
-        d = self.data
+        d = self._data
         d.ctrl[self._press] = self._z_hold_effort + _HOLD_STIFFNESS_N_PER_M * (self._z_hold - d.qpos[self._qz])
 
     def _trace_values(self) -> list[float]:
-        d = self.data
+        d = self._data
         spin = 0.0 if self._spin is None else d.ctrl[self._spin]
         turn = () if self._turn is None else (d.qpos[self._turn_q],)
         return [*d.ctrl[list(self._servo)], *d.site_xpos[self._tip], spin, *turn]
@@ -528,11 +528,11 @@ class Carriage(Robot):
         force: np.ndarray | None = None,
         until: Callable[[], bool] | None = None,
     ) -> bool:
-        ctrl = self.data.ctrl
+        ctrl = self._data.ctrl
         sx, sy = self._servo
         fx, fy = self._feed
         press = self._press
-        step = self.rig.step
+        step = self._rig.step
         try:
             for k in range(steps):
                 if path is not None:

@@ -113,18 +113,18 @@ class DualArm(Robot):
         layout = rig.layout
         if not isinstance(layout, DualArmLayout):
             raise TypeError("the dual-arm robot needs a scene that lays out two arms (a DualArmLayout)")
-        self.sensor = sensor
-        self.layout = layout
-        self.model, self.data = rig.model, rig.data
-        m = self.model
+        self._sensor = sensor
+        self._layout = layout
+        self._model, self._data = rig.model, rig.data
+        m = self._model
         self.dt = rig.dt
         self.facts = rig.facts
-        self.index = {a: panda.ArmIndex.resolve(m, layout.arms[a]) for a in ARMS}
+        self._index = {a: panda.ArmIndex.resolve(m, layout.arms[a]) for a in ARMS}
         self._sites = np.array([m.site(layout.held_sites[a]).id for a in ARMS])
         self._hole_face = m.site(layout.hole_face_site).id
-        self._dofs = _compact(np.concatenate([self.index[a].dofs for a in ARMS]))
-        self._qpos = _compact(np.concatenate([self.index[a].qpos for a in ARMS]))
-        self._actuators = _compact(np.concatenate([self.index[a].actuators for a in ARMS]))
+        self._dofs = _compact(np.concatenate([self._index[a].dofs for a in ARMS]))
+        self._qpos = _compact(np.concatenate([self._index[a].qpos for a in ARMS]))
+        self._actuators = _compact(np.concatenate([self._index[a].actuators for a in ARMS]))
         self._limits = np.tile(panda.TORQUE_LIMITS_NM, 2)
         self._speed_limits = np.tile(panda.VELOCITY_LIMITS_RAD_S, 2)
         self._posture = np.concatenate([params.task_posture_rad, params.assist_posture_rad])
@@ -148,8 +148,8 @@ class DualArm(Robot):
         self._speed_step = np.zeros(2 * panda.JOINTS)
         self._tau_posture = np.zeros(nv)
         # commands, per arm (rows: task, assist)
-        self.target_pos = np.zeros((2, 3))
-        self.target_vel = np.zeros((2, 6))  # the held parts' velocity feed-forward (rotation: always zero)
+        self._target_pos = np.zeros((2, 3))
+        self._target_vel = np.zeros((2, 6))  # the held parts' velocity feed-forward (rotation: always zero)
         self._stiffness = np.zeros((2, 6))
         self._damping = np.zeros((2, 6))
         self._axial_force = np.zeros(2)  # N pushed along E_z (down) by an arm in force mode
@@ -160,8 +160,8 @@ class DualArm(Robot):
         self._tau = np.zeros(2 * panda.JOINTS)
         self._searching = False
         self._reset_measurements()
-        self.detected_at_s: float | None = None
-        self.detected_offset_m: float | None = None
+        self._detected_at_s: float | None = None
+        self._detected_offset_m: float | None = None
         rig.add_control(self._control, reads_kinematics=True)
         rig.add_trace(
             (*(f"{a}_{c}_m" for a in ARMS for c in "xyz"), "power_task_w", "power_assist_w",
@@ -178,7 +178,7 @@ class DualArm(Robot):
     def place(self, initial_error: dict[str, float | str]) -> None:
         """Both parts at their start sites (the sampled offset added to the parts it moves), solved by IK
         with the parts level; hold there, settle, tare, and start the clock."""
-        m, d, layout = self.model, self.data, self.layout
+        m, d, layout = self._model, self._data, self._layout
         mujoco.mj_kinematics(m, d)
         offset = np.array([float(initial_error.get("x_mm", 0.0)) * MM, float(initial_error.get("y_mm", 0.0)) * MM, 0.0])
         for row, arm in enumerate(ARMS):
@@ -186,48 +186,48 @@ class DualArm(Robot):
             if arm in layout.error_moves:
                 target += offset
             posture = np.asarray(self.params.task_posture_rad if arm == TASK else self.params.assist_posture_rad)
-            panda.solve_ik(m, d, self.index[arm], site=int(self._sites[row]), target_pos=target,
+            panda.solve_ik(m, d, self._index[arm], site=int(self._sites[row]), target_pos=target,
                            target_xmat=np.eye(3), q_rest=posture)  # fmt: skip
-            self.target_pos[row] = target
+            self._target_pos[row] = target
         d.qvel[:] = 0.0
         self._posture = d.qpos[self._qpos].copy()  # the null space holds the start's elbow
         mujoco.mj_forward(m, d)
-        self.rig.run(round(_WARM_S / self.dt))
-        self.rig.settle()
-        self.rig.tare()
-        self.rig.arm()
+        self._rig.run(round(_WARM_S / self.dt))
+        self._rig.settle()
+        self._rig.tare()
+        self._rig.arm()
         self._reset_measurements()
 
     # ------------------------------------------------------------------ state the robot knows
 
     @property
     def time(self) -> float:
-        return self.rig.time
+        return self._rig.time
 
     def held_xy(self, arm: str) -> np.ndarray:
         """Where the arm's held part is in the plane (m), from its joint encoders and kinematics."""
-        return self.data.site_xpos[self._sites[ARMS.index(arm)], :2].copy()
+        return self._data.site_xpos[self._sites[ARMS.index(arm)], :2].copy()
 
     def commanded_xy(self, arm: str) -> np.ndarray:
-        return self.target_pos[ARMS.index(arm), :2].copy()
+        return self._target_pos[ARMS.index(arm), :2].copy()
 
     def lateral_force(self) -> float:
         """|F| in E_x-E_y of the task arm's external-force reading (N)."""
-        fx, fy = self.sensor.reading[:2]
+        fx, fy = self._sensor.reading[:2]
         return math.hypot(fx, fy)
 
     def axial_force(self) -> float:
         """The task arm's external force along E_z (N): positive when the peg presses on something."""
-        return float(self.sensor.reading[2])
+        return float(self._sensor.reading[2])
 
     def effective_mass(self, arm: str) -> float:
         """The belt average of the arm's effective mass in the search plane at its present posture (paper 002,
         eq. 6), the held part included (it is part of M(q) here)."""
-        mujoco.mj_forward(self.model, self.data)
+        mujoco.mj_forward(self._model, self._data)
         row = ARMS.index(arm)
         site = int(self._sites[row])
-        inverse = translational_inverse_inertia(self.model, self.data, site=site, dofs=self.index[arm].dofs)
-        return belt_effective_mass(inverse, self.data.site_xmat[site])
+        inverse = translational_inverse_inertia(self._model, self._data, site=site, dofs=self._index[arm].dofs)
+        return belt_effective_mass(inverse, self._data.site_xmat[site])
 
     # ------------------------------------------------------------------ commands
 
@@ -245,9 +245,9 @@ class DualArm(Robot):
         touch = self.params.touch_force_n
         self._set_axial_force(TASK, touch)
         site = self._sites[0]
-        floor = self.data.site_xpos[site, 2] - max_travel_m
-        sensor, d = self.sensor, self.data
-        self.rig.run(math.ceil(timeout_s / self.dt),
+        floor = self._data.site_xpos[site, 2] - max_travel_m
+        sensor, d = self._sensor, self._data
+        self._rig.run(math.ceil(timeout_s / self.dt),
                      until=lambda: sensor.reading[2] >= 0.5 * touch or d.site_xpos[site, 2] < floor)  # fmt: skip
         touched = bool(sensor.reading[2] >= 0.5 * touch and d.site_xpos[site, 2] >= floor)
         if touched:
@@ -260,7 +260,7 @@ class DualArm(Robot):
         steps = max(1, math.ceil(self.params.press_ramp_s / self.dt))
         for k in range(1, steps + 1):
             self._axial_force[0] = start + (force_n - start) * k / steps
-            self.rig.step()
+            self._rig.step()
 
     def search(
         self, paths: dict[str, np.ndarray], *, threshold_n: float, hole: str, until: Callable[[], bool] | None = None
@@ -273,7 +273,7 @@ class DualArm(Robot):
         """
         steps = max(len(path) for path in paths.values())
         plans = [(ARMS.index(arm), *self._plan(ARMS.index(arm), path, steps)) for arm, path in paths.items()]
-        target_pos, target_vel, step = self.target_pos, self.target_vel, self.rig.step
+        target_pos, target_vel, step = self._target_pos, self._target_vel, self._rig.step
         threshold_sq = threshold_n * threshold_n
         detected = False
         self._searching = True
@@ -283,23 +283,23 @@ class DualArm(Robot):
                     target_pos[row, :2] = targets[k]
                     target_vel[row, :2] = velocities[k]
                 step()
-                reading = self.sensor.reading  # the sensor replaces its reading at each sample
+                reading = self._sensor.reading  # the sensor replaces its reading at each sample
                 detected = reading.item(0) ** 2 + reading.item(1) ** 2 >= threshold_sq
                 if detected or (until is not None and until()):
                     break
         finally:
-            self.target_vel[:] = 0.0
+            self._target_vel[:] = 0.0
             self._searching = False
         if detected:
-            self.detected_at_s = self.time
-            self.detected_offset_m = math.hypot(*self.rig.goal.offsets()[hole])
+            self._detected_at_s = self.time
+            self._detected_offset_m = math.hypot(*self._rig.goal.offsets()[hole])
         return detected
 
     def _plan(self, row: int, path: np.ndarray, steps: int) -> tuple[np.ndarray, np.ndarray]:
         """A path's absolute targets and velocity feed-forward, one per step for `steps` steps (the last point
         held, at rest, past its end)."""
         targets = np.empty((steps, 2))
-        targets[: len(path)] = self.target_pos[row, :2] + path
+        targets[: len(path)] = self._target_pos[row, :2] + path
         targets[len(path) :] = targets[len(path) - 1]
         velocities = np.zeros((steps, 2))
         velocities[1 : len(path)] = np.diff(path, axis=0) / self.dt
@@ -308,19 +308,19 @@ class DualArm(Robot):
     def depth(self) -> float:
         """How far (m) the peg's tip is below the fixed hole's face: the cell's calibrated face height and the
         task arm's kinematics (what the robot knows; the scene's ground truth stays the goal's)."""
-        return float(self.data.site_xpos[self._hole_face, 2] - self.data.site_xpos[self._sites[0], 2])
+        return float(self._data.site_xpos[self._hole_face, 2] - self._data.site_xpos[self._sites[0], 2])
 
     def push(self, force_n: float, duration_s: float, *, max_depth_m: float | None = None) -> None:
         """Compliant insertion: stop where the parts are, let the task arm comply in E_x-E_y (so a peg on the
         bore's rim can centre itself), push it along E_z with `force_n` for `duration_s` (or until the tip is
         `max_depth_m` below the fixed hole's face), then hold the height reached and stiffen again."""
         for row in range(2):
-            self.target_pos[row, :2] = self.data.site_xpos[self._sites[row], :2]
+            self._target_pos[row, :2] = self._data.site_xpos[self._sites[row], :2]
         self.set_compliant(TASK, True)
         self._set_axial_force(TASK, force_n)
         until = None if max_depth_m is None else (lambda: self.depth() >= max_depth_m)
-        self.rig.run(math.ceil(duration_s / self.dt), until=until)
-        self.target_pos[0, :2] = self.data.site_xpos[self._sites[0], :2]
+        self._rig.run(math.ceil(duration_s / self.dt), until=until)
+        self._target_pos[0, :2] = self._data.site_xpos[self._sites[0], :2]
         self.set_compliant(TASK, False)
 
     # ------------------------------------------------------------------ the row
@@ -349,8 +349,8 @@ class DualArm(Robot):
             "rms_velocity_task_rad_s": rms(self._qd2_sum, 0),
             "rms_velocity_assist_rad_s": rms(self._qd2_sum, 1),
             "torque_saturated_s": self._saturated_steps * self.dt,
-            "detected_at_s": self.detected_at_s,
-            "detected_offset_mm": None if self.detected_offset_m is None else self.detected_offset_m / MM,
+            "detected_at_s": self._detected_at_s,
+            "detected_offset_mm": None if self._detected_offset_m is None else self._detected_offset_m / MM,
         }
 
     def _reset_measurements(self) -> None:
@@ -386,16 +386,16 @@ class DualArm(Robot):
         Λ a and Λ J M⁻¹ τ_posture are two solves with one Cholesky factor of Λ⁻¹ per arm; the orientation
         error ½ Σ r_i × r_d,i is the vee of R_d Rᵀ - R R_dᵀ (R_d = I: the parts are held level).
         """
-        m, d = self.model, self.data
+        m, d = self._model, self._data
         jac = self._jac
         mujoco.mj_jacSite(m, d, jac[0, :3], jac[0, 3:], self._site_ids[0])
         mujoco.mj_jacSite(m, d, jac[1, :3], jac[1, 3:], self._site_ids[1])
         mujoco.mj_solveM(m, d, self._jminv, self._jac_flat)  # rows: J M⁻¹
         velocity = jac @ d.qvel  # (2, 6)
         error = self._error
-        np.subtract(self.target_pos, d.site_xpos[self._sites], out=error[:, :3])
+        np.subtract(self._target_pos, d.site_xpos[self._sites], out=error[:, :3])
         error[:, 3:] = d.site_xmat[self._sites] @ _VEE  # held level: ½ vee(Rᵀ - R) from the row-major R
-        demand = self._stiffness * error + self._damping * (self.target_vel - velocity)
+        demand = self._stiffness * error + self._damping * (self._target_vel - velocity)
         qd = d.qvel[self._dofs]
         posture = self._tau_posture
         posture[self._dofs] = self._posture_gain * (self._posture - d.qpos[self._qpos]) - self._posture_damping * qd
@@ -414,7 +414,7 @@ class DualArm(Robot):
         tau = (self._jac_flat.T @ force.reshape(12) + posture + d.qfrc_bias)[self._dofs]
         applied = np.maximum(np.minimum(tau, self._limits, out=self._tau), self._low, out=self._tau)
         d.ctrl[self._actuators] = applied
-        if self.rig.armed:
+        if self._rig.armed:
             self._measure(applied, qd, saturated=bool((applied != tau).any()))
 
     def _measure(self, tau: np.ndarray, qd: np.ndarray, *, saturated: bool) -> None:
@@ -438,7 +438,7 @@ class DualArm(Robot):
             )
 
     def _trace_values(self) -> list[float]:
-        d = self.data
+        d = self._data
         qd = d.qvel[self._dofs]
         power = np.abs(self._tau * qd)
         return [*d.site_xpos[self._sites].reshape(6), power[:7].sum(), power[7:].sum(), *self._tau[:7], *qd[:7],

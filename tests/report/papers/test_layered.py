@@ -42,7 +42,7 @@ def row(trial: int, label: str, *, success: bool = True, time_s: float = 10.0, s
             "status": status, "success": success, "time_s": time_s, "reason": fields.pop("reason", ""),
             "initial_error": {"x_mm": 1.0, "y_mm": 0.0, "distance_mm": 1.0, "azimuth_deg": 0.0},
             "final_offset_mm": 0.01, "rms_torque_task_nm": RMS, "rms_torque_assist_nm": RMS,
-            "rms_velocity_task_rad_s": RMS, "rms_velocity_assist_rad_s": RMS}  # fmt: skip
+            "rms_velocity_task_rad_s": RMS, "rms_velocity_assist_rad_s": RMS, "wall_s": 0.5}  # fmt: skip
     return base | fields
 
 

@@ -43,7 +43,7 @@ def held_site(rig, arm: str) -> int:
 
 def raise_task_part(rig, robot, height_m: float = 0.05, settle_steps: int = 1000) -> None:
     """Lift the peg well clear of the ring (57 mm gap), so nothing but the arms' own dynamics acts on it."""
-    robot.target_pos[0, 2] += height_m  # row 0: the task arm
+    robot._target_pos[0, 2] += height_m  # row 0: the task arm
     rig.run(settle_steps)
 
 
