@@ -98,13 +98,14 @@ _NO_RIG = {"time_s": 0.0, "finite": True, "max_penetration_mm": 0.0}
 
 def _untouched(rig: Rig, status: str, reason: str) -> tuple[str, str]:
     """The trial's status and reason after the rig's end-of-trial check: a state or model changed outside the
-    physics step is `error`, a MuJoCo warning or a failure the strategy caught `invalid` (DESIGN.md section 7)."""
+    physics step is `error`, a MuJoCo warning or a failure the strategy caught `invalid` (DESIGN.md section 7);
+    a row that is an `error` already keeps its own reason unless the state was tampered with."""
     try:
         rig.check_untouched()
     except StateTampered as exc:
         return "error", str(exc)
     except InvalidSimulation as exc:
-        return "invalid", str(exc)
+        return (status, reason) if status == "error" else ("invalid", str(exc))
     return status, reason
 
 
@@ -143,7 +144,7 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
     except Exception as exc:  # a bug in a strategy or scene must not end the campaign
         status = "error"
         reason = f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=-3)}"
-    if rig is not None and rig.armed and status != "error":
+    if rig is not None and rig.armed:  # an error row too: a changed model must not reach the next trial
         status, reason = _untouched(rig, status, reason)
     if rig is not None and isinstance(rig.failure, StateTampered):
         _SCENES.pop(spec_hash(task.scenario), None)  # the next trial here gets the scene as built, not as changed

@@ -159,3 +159,28 @@ def contract_row(trial: int, strategy: str, **fields):
            "wall_s": 0.01}  # fmt: skip
     row.update(fields)
     return row
+
+
+def small_campaign_file(tmp_path_factory: pytest.TempPathFactory, trials: int) -> Path:
+    """`small_campaign(trials=...)` written to a file of its own, for a module's fixtures."""
+    import json
+    import os
+
+    os.environ.setdefault("PIH_CONFIGS", str(REPO / "configs"))
+    path = tmp_path_factory.mktemp("campaign") / "c.yaml"
+    path.write_text(json.dumps(small_campaign(trials=trials)))
+    return path
+
+
+def serial_rows_of(campaign: Path, tmp_path_factory: pytest.TempPathFactory) -> list[dict]:
+    """The campaign's rows from a serial run, wall time left out, in (trial, label) order: what every executor's
+    rows must equal."""
+    from pih.load import load_campaign
+    from pih.run.runner import run_campaign
+    from pih.store import RunDirectory
+
+    run = RunDirectory(tmp_path_factory.mktemp("serial") / "run")
+    rows = run_campaign(load_campaign(campaign), run, jobs=1).rows
+    return sorted(
+        ({k: v for k, v in r.items() if k != "wall_s"} for r in rows), key=lambda r: (r["trial"], r["strategy"])
+    )

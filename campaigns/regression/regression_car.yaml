@@ -21,15 +21,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_car
-    date: '2026-12-21T13:53:49+00:00'
+    date: '2026-12-21T15:11:11+00:00'
     trials: 20
     seed: 104
     campaign_hash: c122951159eda82aa204f3753aaeef8c51788b51fad32d4c3950ed48593af22d
-    code: {version: 0.1.0, commit: 15470f9c30aaf6246d720b12047e943b019e2761, dirty: true, source_sha256: bd481650949bbfe2dc89a8b5eb23cdcd7151c770e9c39641fb65ab134b23c23a}
+    code: {version: 0.1.0, commit: e2bf6197e9c1154b4d56c7991e626231e1020991, dirty: true, source_sha256: 28701ab78872b65546ed93ec6b152615afcc07be738987655b2672d3a630c6ae}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_car.reference.jsonl
-    rows_sha256: d3f47e36952e96266b0048e4072e2d24431050489ce5d6f53dfcc6161a078103
+    rows_sha256: 2eda34099e2a7f2b5080de71ea0cccc8d86df98e22be24196eebed765ec75142
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

@@ -19,15 +19,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_keyed
-    date: '2026-12-21T13:52:35+00:00'
+    date: '2026-12-21T15:11:37+00:00'
     trials: 20
     seed: 102
     campaign_hash: cf65f5b1c7fd982df774df50c2aaf6e19b1a4780192c3d20859feb40eac04928
-    code: {version: 0.1.0, commit: 15470f9c30aaf6246d720b12047e943b019e2761, dirty: true, source_sha256: bd481650949bbfe2dc89a8b5eb23cdcd7151c770e9c39641fb65ab134b23c23a}
+    code: {version: 0.1.0, commit: e2bf6197e9c1154b4d56c7991e626231e1020991, dirty: true, source_sha256: 28701ab78872b65546ed93ec6b152615afcc07be738987655b2672d3a630c6ae}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
-    models: {'models:regression/ga_svm.skops': 03298e6e011eb348a5e5cb819a7428a5c4711b7d9a7cf2258c0066f30b1a8006}
+    models: {'models:regression/ga_svm.skops': 73e893f1011324305b5f9fd19793171bd478832e1e9754f78f4472acce5bb220}
     rows: regression_keyed.reference.jsonl
-    rows_sha256: 7ce478d846758be9f7288f4a2042e659b193cdf97303798d4199a7071426b40d
+    rows_sha256: 2e1c8b288a9eca6a0a94fe3f816d7e7380f34699008f829390ec3198f52b6a2c
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

@@ -25,15 +25,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_layered
-    date: '2026-12-21T13:54:06+00:00'
+    date: '2026-12-21T15:12:07+00:00'
     trials: 8
     seed: 105
     campaign_hash: 0ec606b7988e7f622acb5234c460f0c7ccf0a71e35346a5c1f55cf5e306bcdd1
-    code: {version: 0.1.0, commit: 15470f9c30aaf6246d720b12047e943b019e2761, dirty: true, source_sha256: bd481650949bbfe2dc89a8b5eb23cdcd7151c770e9c39641fb65ab134b23c23a}
+    code: {version: 0.1.0, commit: e2bf6197e9c1154b4d56c7991e626231e1020991, dirty: true, source_sha256: 28701ab78872b65546ed93ec6b152615afcc07be738987655b2672d3a630c6ae}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_layered.reference.jsonl
-    rows_sha256: a002611da42c393a0b0698e22bba115cdf1f1e2ba43ab21fc3b2a9f0fb17ae80
+    rows_sha256: 69d6f3b439ffecfec9595f398211c5677338b9e25dbd4407f3c86eb92a8336cb
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

@@ -20,15 +20,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_round
-    date: '2026-12-21T13:52:06+00:00'
+    date: '2026-12-21T15:12:38+00:00'
     trials: 30
     seed: 101
     campaign_hash: e695c7fda4d019b4dd22e77e5553e7759b4cd565d1b125257e9cbf09e2fda7ac
-    code: {version: 0.1.0, commit: 15470f9c30aaf6246d720b12047e943b019e2761, dirty: true, source_sha256: bd481650949bbfe2dc89a8b5eb23cdcd7151c770e9c39641fb65ab134b23c23a}
+    code: {version: 0.1.0, commit: e2bf6197e9c1154b4d56c7991e626231e1020991, dirty: true, source_sha256: 28701ab78872b65546ed93ec6b152615afcc07be738987655b2672d3a630c6ae}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_round.reference.jsonl
-    rows_sha256: 9391e870c16d863adcbc65eb59887a1a0c6168c6bfc55801591c57238c9e8959
+    rows_sha256: 495edb7c0d5a43c42474a9126f66301b9d8ab774876662ff864d3a26dd0becec
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

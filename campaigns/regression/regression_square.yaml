@@ -19,15 +19,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_square
-    date: '2026-12-21T13:53:01+00:00'
+    date: '2026-12-21T15:13:18+00:00'
     trials: 6
     seed: 103
     campaign_hash: 496ce7df320d9f103fb9999541603a2719806733facfbf44998d3420371e75f8
-    code: {version: 0.1.0, commit: 15470f9c30aaf6246d720b12047e943b019e2761, dirty: true, source_sha256: bd481650949bbfe2dc89a8b5eb23cdcd7151c770e9c39641fb65ab134b23c23a}
+    code: {version: 0.1.0, commit: e2bf6197e9c1154b4d56c7991e626231e1020991, dirty: true, source_sha256: 28701ab78872b65546ed93ec6b152615afcc07be738987655b2672d3a630c6ae}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_square.reference.jsonl
-    rows_sha256: 651de991db071e1b29794c04a82d33f83f96b8f532b880bb8f071c3b44d53ee6
+    rows_sha256: 888b32b6f9ccd9e47d003201a0951687bbbb06a2afe56b1f305f7c30fd9d2e73
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

@@ -33,8 +33,8 @@ def bench(
 
     \b
     Examples:
-    pih bench spiral_60mm --trials 12
-    pih bench spiral_60mm --trials 12 --executor dask
+    pih bench quickstart --trials 2
+    pih bench quickstart --trials 2 --executor dask
     """
     from pih.bench import bench_campaign, bench_dask
     from pih.config.project import find_campaign

@@ -27,7 +27,7 @@ app = typer.Typer(
     name="pih",
     help=(
         "Run peg-in-hole search strategies through randomized MuJoCo campaigns and compare them with the papers.\n\n"
-        "Example: pih run campaign quickstart"
+        "Example: pih run campaign quickstart --jobs 2"
     ),
     no_args_is_help=True,
     add_completion=False,

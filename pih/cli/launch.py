@@ -12,9 +12,12 @@ if TYPE_CHECKING:
 
 
 def default_run_dir(spec: CampaignSpec) -> Path:
-    """results/<campaign>/<time>-<hash>, under the current directory."""
+    """results/<campaign>/<time>-<hash>, under the current directory; `-2`, `-3`, ... after it when a run started
+    in the same second already has that name."""
     stamp = dt.datetime.now().strftime("%Y%m%d-%H%M%S")
-    return Path("results") / spec.name / f"{stamp}-{spec.content_hash()[:8]}"
+    base = Path("results") / spec.name / f"{stamp}-{spec.content_hash()[:8]}"
+    candidates = (base.with_name(f"{base.name}-{n}") if n > 1 else base for n in range(1, 1000))
+    return next((c for c in candidates if not c.exists()), base)
 
 
 def new_run_files(

@@ -23,7 +23,7 @@ from pih.cli.common import (
 )
 
 app = typer.Typer(
-    help="Run a campaign, or replay one trial of a run directory.\n\nExample: pih run campaign quickstart",
+    help="Run a campaign, or replay one trial of a run directory.\n\nExample: pih run campaign quickstart --jobs 2",
     no_args_is_help=True,
 )
 

@@ -12,8 +12,10 @@ which sets `$PIH_TRUST_PICKLES` for every process that loads models; a remote Da
 from __future__ import annotations
 
 import functools
+import io
 import json
 import os
+import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -35,15 +37,54 @@ TRUSTED_TYPES = ["sklearn.pipeline.Pipeline", "sklearn.preprocessing._data.MinMa
 
 
 def save_model(path: Path, model: Pipeline, card: dict[str, Any]) -> None:
-    """Write model (skops) and card atomically (temporary files renamed), the card carrying the model's hash."""
+    """Write model (skops) and card atomically (temporary files renamed), the card carrying the model's hash.
+
+    The same model gives the same bytes (`same_bytes`), so a retrained model keeps its hash, and with it a
+    regression campaign's exact mode."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
-    skops.io.dump(model, tmp)
+    tmp.write_bytes(same_bytes(skops.io.dumps(model)))
     card = {"kind": CARD_KIND, **card, "sha256": file_hash(tmp)}
     tmp_card = card_path(path).with_name(card_path(path).name + ".tmp")
     tmp_card.write_text(json.dumps(card, indent=2, sort_keys=True) + "\n")
     os.replace(tmp, path)
     os.replace(tmp_card, card_path(path))
+
+
+def same_bytes(archive: bytes) -> bytes:
+    """A skops file (a zip) rewritten so the same model gives the same bytes: skops names each array's member and
+    marks each object (`__id__`) by the object's address in memory, and stamps members with the time of writing.
+    The addresses become numbers in the order the schema meets them (the same object, the same number: what
+    skops's references rely on), the members are written in name order with the zip format's earliest date."""
+    source = zipfile.ZipFile(io.BytesIO(archive))
+    members = set(source.namelist())
+    schema = json.loads(source.read("schema.json"))
+    ids: dict[int, int] = {}
+    files: dict[str, str] = {}
+
+    def renumber(node: Any) -> Any:
+        if isinstance(node, list):
+            return [renumber(item) for item in node]
+        if not isinstance(node, dict):
+            return node
+        out = {key: renumber(value) for key, value in node.items()}
+        if isinstance(node.get("__id__"), int):
+            out["__id__"] = ids.setdefault(node["__id__"], len(ids))
+        if isinstance(node.get("file"), str) and node["file"] in members:
+            out["file"] = files.setdefault(node["file"], f"{len(files)}{Path(node['file']).suffix}")
+        return out
+
+    text = json.dumps(renumber(schema), sort_keys=True).encode()
+    contents = {files.get(name, name): source.read(name) for name in members if name != "schema.json"}
+    contents["schema.json"] = text
+    out = io.BytesIO()
+    with zipfile.ZipFile(out, "w", compression=zipfile.ZIP_DEFLATED) as target:
+        for name in sorted(contents):
+            member = zipfile.ZipInfo(name, date_time=(1980, 1, 1, 0, 0, 0))
+            member.compress_type = zipfile.ZIP_DEFLATED
+            member.external_attr = 0o644 << 16
+            target.writestr(member, contents[name])
+    return out.getvalue()
 
 
 def pickles_trusted() -> bool:

@@ -66,6 +66,11 @@ class Plan(Sequence[TrialTask]):
             for arm in self.arms:
                 yield trial, arm.label, arm.variant
 
+    def holds(self, key: RowKey) -> bool:
+        """Whether `key` is a row of this plan (its trials and arms)."""
+        trial, label, variant = key
+        return 0 <= trial < self.spec.trials and any(a.label == label and a.variant == variant for a in self.arms)
+
     def remaining(self, done: set[RowKey]) -> Iterator[TrialTask]:
         """The tasks whose rows are not in `done`, drawn one at a time."""
         for index, key in enumerate(self.row_keys()):

@@ -30,10 +30,16 @@ class CampaignInterrupted(Exception):
 
 @dataclass
 class RunSummary:
+    """What a run did: its directory, the trials it ran this time and those already done before (a resume)."""
+
     run_dir: RunDirectory
-    rows: list[Row]
     ran: int
     skipped: int
+
+    @property
+    def rows(self) -> list[Row]:
+        """Every row the run directory holds, read back from it (a long run keeps none of them in memory)."""
+        return self.run_dir.read_rows()[0]
 
 
 def run_campaign(
@@ -106,10 +112,9 @@ def run_campaign(
                     raise StorageFailed(f"{run_dir.path}: could not start: {_os_error(exc)}; {left}",
                                         resumable=resume) from None  # fmt: skip
                 raise
-            keys = set(tasks.row_keys())
             if on_start:
-                on_start(len(tasks), [r for r in rows if row_key(r) in keys])
-            finished: list[Row] = []
+                on_start(len(tasks), [r for r in rows if tasks.holds(row_key(r))])
+            finished = 0
             try:
                 result: TrialResult
                 for result in pool.map_unordered(run_trial, tasks.remaining(done)):
@@ -121,7 +126,7 @@ def run_campaign(
                         raise StorageFailed(
                             f"{run_dir.path}: could not record {_trial(result.row)}: {_os_error(exc)}"
                         ) from None
-                    finished.append(result.row)
+                    finished += 1
                     if on_row:
                         on_row(result.row)
                 manifest.update(status="complete", finished=now())
@@ -134,14 +139,14 @@ def run_campaign(
                     ) from None
             except (KeyboardInterrupt, ExecutorFailed) as exc:
                 stopped = _mark_interrupted(run_dir, manifest)
-                counts = f"{len(finished)} trials recorded this time, {todo - len(finished)} left{stopped}"
+                counts = f"{finished} trials recorded this time, {todo - finished} left{stopped}"
                 if isinstance(exc, ExecutorFailed):
                     raise type(exc)(f"{exc}; {counts}") from None
                 raise CampaignInterrupted(counts) from None
     finally:
         if pool is not None:
             pool.close()
-    return RunSummary(run_dir=run_dir, rows=rows + finished, ran=len(finished), skipped=len(tasks) - todo)
+    return RunSummary(run_dir=run_dir, ran=finished, skipped=len(tasks) - todo)
 
 
 ROW_BYTES = 8_000  # room asked for per row before a run starts: CaR's rows, with their attempts, are the largest

@@ -275,6 +275,8 @@ def help_examples() -> list[str]:
     return re.findall(r"^\s*(pih check .+?)\s*$", text.split("Examples", 1)[1], flags=re.M)
 
 
+@pytest.mark.slow
+@pytest.mark.examples  # with tests/test_examples.py: the CI step of its own
 def test_every_example_of_the_help_works_as_written(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """Run from a copy of the repository's root (so the bless example does not rewrite the shipped campaign),
     whose campaigns/regression/ holds the fastest of the real regression campaigns only."""

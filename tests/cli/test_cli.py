@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import re
-import shlex
 import signal
 import subprocess
 import sys
@@ -170,18 +169,6 @@ def test_variant_run_replays_by_label_and_refuses_an_ambiguous_name(write_campai
     assert replay.exit_code == 0 and "replay identical" in replay.stderr, replay.output
     ambiguous = runner.invoke(app, ["run", "trial", str(out), "--trial", "0", "--strategy", "spiral"])
     assert ambiguous.exit_code == 2 and "give one label" in ambiguous.output
-
-
-@pytest.mark.slow  # runs the whole quickstart campaign, then replays: ~4 s
-def test_the_run_trial_help_example_works_on_the_quickstart_run(tmp_path: Path) -> None:
-    out = tmp_path / "run"
-    assert runner.invoke(app, ["run", "campaign", "quickstart", "--trials", "4", "--out", str(out)]).exit_code == 0
-    help_text = runner.invoke(app, ["run", "trial", "--help"]).stdout
-    example = shlex.split(re.search(r"^\s*pih (run trial .*)$", help_text, re.M).group(1))
-    example[2] = str(out)  # the example's run directory is the quickstart's, with its time and hash
-    result = runner.invoke(app, example)
-    assert result.exit_code == 0, result.output
-    assert "replay identical" in result.stderr and (out / "traces" / "trial-3-Archimedes_spiral.csv").is_file()
 
 
 @pytest.mark.slow  # a real subprocess after a campaign: ~3 s

@@ -136,3 +136,19 @@ def test_trained_models_are_skops_files_of_exactly_the_trusted_types(tiny_models
         pipeline = load_model(str(model.path), file_hash(model.path))
         found = [type(pipeline), *(type(step) for _, step in pipeline.steps)]
         assert [f"{t.__module__}.{t.__qualname__}" for t in found] == TRUSTED_TYPES
+
+
+def test_the_same_model_is_written_as_the_same_bytes_and_loads_to_the_same_predictions(tiny_models, tmp_path) -> None:
+    """skops names arrays and objects by their memory addresses and stamps the time: pih's file does neither, so a
+    retrained model keeps its SHA-256 (and a blessed regression campaign its exact mode)."""
+    from pih.learn.artifact import save_model
+
+    _, _, models = tiny_models
+    model = load_model(str(models["ga"].path), file_hash(models["ga"].path))
+    first, second = tmp_path / "a" / "m.skops", tmp_path / "b" / "m.skops"
+    save_model(first, model, {})
+    save_model(second, skops.io.loads(skops.io.dumps(model), trusted=TRUSTED_TYPES), {})  # other objects, same model
+    assert first.read_bytes() == second.read_bytes()
+    again = skops.io.load(first, trusted=TRUSTED_TYPES)
+    points = np.random.default_rng(0).uniform(-1, 1, (50, model.n_features_in_))
+    assert (again.predict(points) == model.predict(points)).all()

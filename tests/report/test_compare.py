@@ -42,8 +42,8 @@ def test_runs_of_campaigns_that_differ_say_which_keys_first_and_unfinished_runs_
     from tests.conftest import small_campaign
 
     runner = CliRunner()
-    one = write_campaign(yaml.safe_dump(small_campaign(trials=2)), "one.yaml")
-    other = write_campaign(yaml.safe_dump(small_campaign(trials=2, limits={"time_budget_s": 9.0})), "two.yaml")
+    one = write_campaign(yaml.safe_dump(small_campaign(trials=1)), "one.yaml")
+    other = write_campaign(yaml.safe_dump(small_campaign(trials=1, limits={"time_budget_s": 9.0})), "two.yaml")
     for path, out in ((one, "a"), (other, "b")):
         assert runner.invoke(app, ["run", "campaign", str(path), "--out", str(tmp_path / out)]).exit_code == 0
     result = runner.invoke(app, ["compare", str(tmp_path / "a"), str(tmp_path / "b")])

@@ -29,7 +29,7 @@ from pih.run.dask_executor import DaskExecutor, run_task
 from pih.run.runner import CampaignInterrupted, run_campaign
 from pih.store import RunDirectory
 from pih.trial import TrialResult, TrialTask
-from tests.conftest import REPO, contract_row, small_campaign
+from tests.conftest import contract_row, serial_rows_of, small_campaign_file
 from tests.run.test_runner import comparable
 
 distributed = pytest.importorskip("distributed")
@@ -39,16 +39,12 @@ TRIALS = 6
 
 @pytest.fixture(scope="module")
 def campaign(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    os.environ.setdefault("PIH_CONFIGS", str(REPO / "configs"))
-    path = tmp_path_factory.mktemp("campaign") / "c.yaml"
-    path.write_text(json.dumps(small_campaign(trials=TRIALS)))
-    return path
+    return small_campaign_file(tmp_path_factory, TRIALS)
 
 
 @pytest.fixture(scope="module")
 def serial_rows(campaign: Path, tmp_path_factory: pytest.TempPathFactory) -> list[dict]:
-    run = RunDirectory(tmp_path_factory.mktemp("serial") / "run")
-    return comparable(run_campaign(load_campaign(campaign), run, jobs=1).rows)
+    return comparable(serial_rows_of(campaign, tmp_path_factory))
 
 
 @pytest.fixture(scope="module")

@@ -31,7 +31,7 @@ from pih.run.plan import plan
 from pih.run.runner import run_campaign
 from pih.store import Artifact, RunDirectory
 from pih.trial import TrialResult
-from tests.conftest import REPO, small_campaign
+from tests.conftest import serial_rows_of, small_campaign_file
 from tests.run.test_runner import comparable
 
 distributed = pytest.importorskip("distributed")
@@ -45,16 +45,12 @@ NO_TLS = {"distributed.comm.tls.ca-file": None, "distributed.comm.tls.client.cer
 
 @pytest.fixture(scope="module")
 def campaign(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    os.environ.setdefault("PIH_CONFIGS", str(REPO / "configs"))
-    path = tmp_path_factory.mktemp("campaign") / "c.yaml"
-    path.write_text(json.dumps(small_campaign(trials=TRIALS)))
-    return path
+    return small_campaign_file(tmp_path_factory, TRIALS)
 
 
 @pytest.fixture(scope="module")
 def serial_rows(campaign: Path, tmp_path_factory: pytest.TempPathFactory) -> list[dict]:
-    run = RunDirectory(tmp_path_factory.mktemp("serial") / "run")
-    return comparable(run_campaign(load_campaign(campaign), run, jobs=1).rows)
+    return comparable(serial_rows_of(campaign, tmp_path_factory))
 
 
 @contextlib.contextmanager

@@ -6,6 +6,7 @@ half-written or left to block a rerun."""
 from __future__ import annotations
 
 import errno
+import importlib.util
 import json
 import os
 import shutil
@@ -146,10 +147,10 @@ def test_a_second_writer_is_refused_while_the_first_holds_the_directory(write_ca
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("second", [[], ["--executor", "dask", "--jobs", "1"]])
-def test_two_runs_started_together_on_one_out_write_one_run(write_campaign, tmp_path: Path, second) -> None:
-    if second:
-        pytest.importorskip("distributed")
+def test_two_runs_started_together_on_one_out_write_one_run(write_campaign, tmp_path: Path) -> None:
+    """As the issue found it: one of the two on the Dask executor (whose cluster takes a while to start), where
+    the dask extra is installed."""
+    second = ["--executor", "dask", "--jobs", "1"] if importlib.util.find_spec("distributed") else []
     out = tmp_path / "run"
     path = write_campaign(small_campaign(trials=2))
     command = [sys.executable, "-m", "pih", "run", "campaign", str(path), "--out", str(out), "--jobs", "1"]

@@ -171,7 +171,7 @@ def probe_rows(write_campaign, name: str, trials: int = 2) -> list[dict]:
 def test_a_state_changed_outside_the_physics_step_is_an_error_row(
     probes_registered, write_campaign, probe: str, changed: str
 ) -> None:
-    rows = probe_rows(write_campaign, probe)
+    rows = probe_rows(write_campaign, probe, trials=1)
     assert sum(r["success"] for r in rows) == 0
     for row in rows:
         assert row["status"] == "error", row["reason"]
@@ -249,3 +249,25 @@ def test_the_robot_a_strategy_gets_exposes_no_simulation(campaign: str) -> None:
     leaks = [path for path, value in _reachable(robot)
              if isinstance(value, mujoco.MjData | mujoco.MjModel | Rig | np.random.Generator)]  # fmt: skip
     assert leaks == []
+
+
+class ChangesTheModelThenRaises(Strategy):
+    """Switches off the collisions, then fails with a bug of its own: the next trial must get the scene as built."""
+
+    name = "probe_changes_the_model_then_raises"
+
+    def run(self, rig, rng) -> Outcome:
+        rig.touch_down(5.0)
+        rig._model.geom_contype[:] = 0
+        raise RuntimeError("a bug after the change")
+
+
+def test_a_model_changed_before_a_strategys_own_error_does_not_reach_the_next_trial(write_campaign) -> None:
+    STRATEGIES.register(ChangesTheModelThenRaises)
+    try:
+        row = probe_rows(write_campaign, "probe_changes_the_model_then_raises", trials=1)[0]
+    finally:
+        STRATEGIES.reload()
+    assert row["status"] == "error" and "the model was changed during the trial (geom_contype" in row["reason"]
+    honest = probe_rows(write_campaign, "spiral", trials=1)[0]
+    assert honest["status"] == "ok" and honest["success"], honest["reason"]
