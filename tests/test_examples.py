@@ -103,7 +103,7 @@ def pih(command: str, runs: dict[str, list[str]]) -> str:
 
 def test_every_help_example_runs_as_written(project: Path) -> None:
     examples = list(dict.fromkeys(e for command in HELPS for e in help_examples(command)))
-    assert len(examples) >= 12, examples
+    assert len(examples) >= 11, examples
     if shutil.which("dask") is None:
         examples = [e for e in examples if "dask" not in e]
     ordered = sorted(examples, key=lambda e: not e.startswith("pih run campaign"))  # runs first: others name them

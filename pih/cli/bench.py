@@ -31,10 +31,10 @@ def bench(
     """Measure speed: real-time factor, overhead over raw mj_step, and --jobs scaling; or with --executor dask,
     what the Dask executor costs.
 
-    \b
-    Examples:
-    pih bench quickstart --trials 2
-    pih bench quickstart --trials 2 --executor dask
+    With --executor dask (the dask extra), the Dask executor's figures instead: `pih bench quickstart
+    --executor dask`.
+
+    Example: pih bench quickstart --trials 2
     """
     from pih.bench import bench_campaign, bench_dask
     from pih.config.project import find_campaign

@@ -130,6 +130,7 @@ def test_compare_lists_the_flipped_trial(blessed, tmp_path: Path) -> None:
     assert csv.stdout.splitlines()[0].startswith("strategy,paired_trials,")
 
 
+@pytest.mark.slow
 def test_a_folder_runs_every_campaign_and_checks_it(blessed, tmp_path: Path) -> None:
     campaign, _ = blessed
     folder = tmp_path / "regression"
@@ -156,6 +157,7 @@ def blessed_copy(blessed: tuple[Path, Path], folder: Path) -> Path:
     return folder / campaign.name
 
 
+@pytest.mark.slow
 def test_a_bless_killed_between_its_writes_leaves_the_old_pair_or_a_clear_exit_2(
     blessed, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

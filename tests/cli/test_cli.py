@@ -84,6 +84,7 @@ def test_validate_reports_ok_and_bad(write_campaign, tmp_path: Path) -> None:
     assert "ok: " in result.stdout and "bad.yaml" in result.stderr and "trials" in result.stderr
 
 
+@pytest.mark.slow  # a campaign run through the CLI, then more
 def test_run_report_and_replay(write_campaign, tmp_path: Path) -> None:
     out = tmp_path / "run"
     result = runner.invoke(
@@ -108,6 +109,7 @@ def test_run_report_and_replay(write_campaign, tmp_path: Path) -> None:
     assert trace[0].startswith("t_s,cmd_x_m") and len(trace) > 100
 
 
+@pytest.mark.slow  # a campaign run through the CLI, then more
 def test_replay_that_differs_exits_1(write_campaign, tmp_path: Path) -> None:
     out = tmp_path / "run"
     runner.invoke(
@@ -155,6 +157,7 @@ def test_an_unknown_executor_is_refused_before_anything_is_written(write_campaig
     assert serial.exit_code == 0, serial.output
 
 
+@pytest.mark.slow  # a campaign run through the CLI, then more
 def test_variant_run_replays_by_label_and_refuses_an_ambiguous_name(write_campaign, tmp_path: Path) -> None:
     variants = [{"name": "slow"}, {"name": "fast", "params": {"speed_mm_s": 4.0}}]
     out = tmp_path / "run"
@@ -195,6 +198,7 @@ def test_help_is_quick_and_imports_no_physics() -> None:
     assert "loaded: []" in result.stdout, result.stdout + result.stderr
 
 
+@pytest.mark.slow
 def test_ctrl_c_during_start_up_is_a_clean_exit(write_campaign, tmp_path: Path) -> None:
     """SIGINT while a real `pih run campaign` is still importing and loading: exit 130, no traceback.
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from pih.report.compare import compare_runs, comparison_frame, comparison_markdown
 from tests.report.test_expectations import FAST, make_run
 
@@ -32,6 +34,7 @@ def test_rows_drawn_from_other_starts_are_not_paired() -> None:
     assert result.other_starts == 5 and result.arms[0].paired == 15
 
 
+@pytest.mark.slow
 def test_runs_of_campaigns_that_differ_say_which_keys_first_and_unfinished_runs_are_named(
     write_campaign, tmp_path
 ) -> None:

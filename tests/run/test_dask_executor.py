@@ -65,6 +65,7 @@ def scheduler_tasks(client) -> int:
     return client.run_on_scheduler(lambda dask_scheduler: len(dask_scheduler.tasks))
 
 
+@pytest.mark.slow
 def test_cli_on_a_local_cluster_gives_the_serial_rows(campaign: Path, serial_rows, tmp_path: Path) -> None:
     out = tmp_path / "run"
     args = ["run", "campaign", str(campaign), "--out", str(out), "--executor", "dask", "--jobs", "2"]

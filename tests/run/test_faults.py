@@ -172,6 +172,7 @@ def enospc(*args, **kwargs):
     raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
 
 
+@pytest.mark.slow
 def test_a_disk_that_fills_mid_run_stops_it_resumably(write_campaign, tmp_path: Path, monkeypatch) -> None:
     path = write_campaign(small_campaign(trials=3))
     clean = tmp_path / "clean"
@@ -276,6 +277,7 @@ def test_leftover_temporaries_are_cleaned_when_a_run_resumes(finished_run) -> No
 # ---------------------------------------------------------------------- a plan too big to hold
 
 
+@pytest.mark.slow
 def test_a_million_trials_are_planned_lazily_and_drawn_as_workers_free_up(write_campaign, tmp_path, monkeypatch):
     from pih.run import runner
     from pih.run.executors import SerialExecutor
