@@ -21,15 +21,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_car
-    date: '2026-12-21T15:11:11+00:00'
+    date: '2026-12-21T16:13:20+00:00'
     trials: 20
     seed: 104
     campaign_hash: c122951159eda82aa204f3753aaeef8c51788b51fad32d4c3950ed48593af22d
-    code: {version: 0.1.0, commit: e2bf6197e9c1154b4d56c7991e626231e1020991, dirty: true, source_sha256: 28701ab78872b65546ed93ec6b152615afcc07be738987655b2672d3a630c6ae}
+    code: {version: 0.1.0, commit: ce9c92b6a9ad300ee67378604437c4b4c4cf62cc, dirty: true, source_sha256: 0835b3e757e14a0fff2e1b9e92cea9e8eccb4894142c21133e51650c8cddba01}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_car.reference.jsonl
-    rows_sha256: 2eda34099e2a7f2b5080de71ea0cccc8d86df98e22be24196eebed765ec75142
+    rows_sha256: b7308109e33019e3a03477ff889e245139fb7168f347220ac73f7dbb54479bc5
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

@@ -20,15 +20,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_round
-    date: '2026-12-21T15:12:38+00:00'
+    date: '2026-12-21T16:14:21+00:00'
     trials: 30
     seed: 101
     campaign_hash: e695c7fda4d019b4dd22e77e5553e7759b4cd565d1b125257e9cbf09e2fda7ac
-    code: {version: 0.1.0, commit: e2bf6197e9c1154b4d56c7991e626231e1020991, dirty: true, source_sha256: 28701ab78872b65546ed93ec6b152615afcc07be738987655b2672d3a630c6ae}
+    code: {version: 0.1.0, commit: ce9c92b6a9ad300ee67378604437c4b4c4cf62cc, dirty: true, source_sha256: 0835b3e757e14a0fff2e1b9e92cea9e8eccb4894142c21133e51650c8cddba01}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_round.reference.jsonl
-    rows_sha256: 495edb7c0d5a43c42474a9126f66301b9d8ab774876662ff864d3a26dd0becec
+    rows_sha256: 80022594f45e6e88a30470c4053020f6ce13da6cfb77f1844c062ba99d7abccc
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC
