@@ -143,7 +143,7 @@ def resolve_targets(
     target: Path, *, campaign: Path | None, out: Path | None, configs: Path | None, models: Path | None
 ) -> list[Target]:
     """What TARGET names, every campaign loaded and validated (with an `expect:` block) before anything runs."""
-    from pih.config.project import find_campaign
+    from pih.config.project import campaign_files, find_campaign
     from pih.errors import InputError
     from pih.store import MANIFEST, RunDirectory
 
@@ -173,14 +173,6 @@ def resolve_targets(
     refuse_used(out)
     spec = load_expecting(path, configs=configs, models=models)
     return [Target(path, spec, None, out, configs, models, reference_of(path, spec))]
-
-
-def campaign_files(folder: Path) -> list[Path]:
-    """The campaign files of a folder: its *.yaml and *.yml, dot-files left out (a temporary a kill left behind,
-    an editor's swap copy)."""
-    return sorted(
-        p for p in folder.iterdir() if p.suffix in (".yaml", ".yml") and not p.name.startswith(".") and p.is_file()
-    )
 
 
 def refuse_used(out: Path | None) -> None:

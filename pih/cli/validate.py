@@ -32,13 +32,13 @@ def validate(
     pih validate campaigns/
     pih validate quickstart --strict
     """
-    from pih.config.project import find_campaign
+    from pih.config.project import campaign_files, find_campaign
     from pih.errors import InputError, MissingModel
     from pih.load import load_campaign
 
     trust_pickles(pickles)  # a campaign naming a .joblib model is refused without it, as `pih run` refuses it
     named = [p if p.is_dir() else find_campaign(p, configs=configs) for p in paths]  # a shipped name too
-    files = [f for p in named for f in (sorted(p.glob("[!.]*.yaml")) if p.is_dir() else [p])]  # no dot-files
+    files = [f for p in named for f in (campaign_files(p) if p.is_dir() else [p])]
     problems = []
     missing: dict[Path, tuple[str, list[str]]] = {}  # model file -> (its training command, where campaigns name it)
     for file in files:

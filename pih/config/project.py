@@ -124,6 +124,14 @@ def listed_project(*, configs: Path | None = None, models: Path | None = None) -
     return find_project(root, models=models), looked
 
 
+def campaign_files(folder: Path) -> list[Path]:
+    """The campaign files of a folder: its *.yaml and *.yml, dot-files left out (a temporary a kill left behind,
+    an editor's swap copy), for every command that takes a folder of campaigns."""
+    return sorted(
+        p for p in folder.iterdir() if p.suffix in (".yaml", ".yml") and not p.name.startswith(".") and p.is_file()
+    )
+
+
 def find_campaign(name_or_path: Path, *, configs: Path | None = None) -> Path:
     """A campaign file: the path as given, or a campaign name (`quickstart`) looked up in the `--configs` (or
     `$PIH_CONFIGS`) project, then the project of the current directory, then the shipped project."""
