@@ -25,15 +25,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_layered
-    date: '2026-12-21T16:13:58+00:00'
+    date: '2026-12-21T16:43:38+00:00'
     trials: 8
     seed: 105
     campaign_hash: 0ec606b7988e7f622acb5234c460f0c7ccf0a71e35346a5c1f55cf5e306bcdd1
-    code: {version: 0.1.0, commit: ce9c92b6a9ad300ee67378604437c4b4c4cf62cc, dirty: true, source_sha256: 0835b3e757e14a0fff2e1b9e92cea9e8eccb4894142c21133e51650c8cddba01}
+    code: {version: 0.1.0, commit: 0c14cfa51ee4bf23797bce1a949282ac70b0b5c8, dirty: true, source_sha256: 780bcc0460e3e5743a79a67e5dd882a674b5e7c005d398e447eef4f04721a5d6}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_layered.reference.jsonl
-    rows_sha256: 68fd0dae463709e472fea027a7f85f68ef853868d98d88915eccce1c5e6cdbe2
+    rows_sha256: ae5a4029efd0c99d2657d6e5c1a8c4916455192b844b4e59145cad9ef276f902
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

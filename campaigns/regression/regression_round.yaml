@@ -20,15 +20,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_round
-    date: '2026-12-21T16:14:21+00:00'
+    date: '2026-12-21T16:44:01+00:00'
     trials: 30
     seed: 101
     campaign_hash: e695c7fda4d019b4dd22e77e5553e7759b4cd565d1b125257e9cbf09e2fda7ac
-    code: {version: 0.1.0, commit: ce9c92b6a9ad300ee67378604437c4b4c4cf62cc, dirty: true, source_sha256: 0835b3e757e14a0fff2e1b9e92cea9e8eccb4894142c21133e51650c8cddba01}
+    code: {version: 0.1.0, commit: 0c14cfa51ee4bf23797bce1a949282ac70b0b5c8, dirty: true, source_sha256: 780bcc0460e3e5743a79a67e5dd882a674b5e7c005d398e447eef4f04721a5d6}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_round.reference.jsonl
-    rows_sha256: 80022594f45e6e88a30470c4053020f6ce13da6cfb77f1844c062ba99d7abccc
+    rows_sha256: afa954ef26e4200de8567d232c6255c6880a80b8f158692e79a6e1db41295b8c
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

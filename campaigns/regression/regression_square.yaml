@@ -19,15 +19,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_square
-    date: '2026-12-21T16:14:44+00:00'
+    date: '2026-12-21T16:44:23+00:00'
     trials: 6
     seed: 103
     campaign_hash: 496ce7df320d9f103fb9999541603a2719806733facfbf44998d3420371e75f8
-    code: {version: 0.1.0, commit: ce9c92b6a9ad300ee67378604437c4b4c4cf62cc, dirty: true, source_sha256: 0835b3e757e14a0fff2e1b9e92cea9e8eccb4894142c21133e51650c8cddba01}
+    code: {version: 0.1.0, commit: 0c14cfa51ee4bf23797bce1a949282ac70b0b5c8, dirty: true, source_sha256: 780bcc0460e3e5743a79a67e5dd882a674b5e7c005d398e447eef4f04721a5d6}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_square.reference.jsonl
-    rows_sha256: 60ebf3dd05894c162b54b84381e4b505c3492abc573a8a1a659b3fca36981874
+    rows_sha256: 378c4f75d9c09b3fede191629dbc8ee7bb8ff0506763ca2fd349854cbc99faa9
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC
