@@ -20,4 +20,6 @@ for folder in SHIPPED:
         package_dir[name] = str(directory)
         package_data[name] = ["*.yaml"]
 
+package_data["pih.report"] = ["*.mplstyle", "templates/*"]  # the figure style and the HTML templates
+
 setup(packages=packages, package_dir=package_dir, package_data=package_data)

@@ -28,9 +28,9 @@ from pih.config.source import Document
 from pih.errors import InputError, MissingModel, ModelFileError
 from pih.registry import Registry
 from pih.sim.robots import ROBOTS, Robot
-from pih.sim.scenes import SCENES, Scene
+from pih.sim.scenes import SCENES, Scene, build_scene
 from pih.sim.sensors import SENSORS
-from pih.strategies import STRATEGIES, Strategy
+from pih.strategies import STRATEGIES, PaperCriterion, Strategy
 
 SpecModel = TypeVar("SpecModel", bound=BaseModel)
 
@@ -105,6 +105,7 @@ def arm_records(spec: CampaignSpec) -> list[dict[str, Any]]:
                 "strategy": arm.strategy.name,
                 "variant": arm.variant,
                 "inserts": bool(STRATEGIES.get(arm.strategy.name).inserts),
+                "criterion": _criterion(STRATEGIES.get(arm.strategy.name).criterion),
                 "scenario": arm.scenario.name,
                 "scene": arm.scenario.scene,
                 "sensors": {name: s.kind for name, s in arm.scenario.sensors.items()},
@@ -115,6 +116,11 @@ def arm_records(spec: CampaignSpec) -> list[dict[str, Any]]:
             }
         )
     return records
+
+
+def _criterion(criterion: PaperCriterion | None) -> dict[str, str] | None:
+    """The strategy's paper's own success rule, for the report's headline (None: ground truth is the headline)."""
+    return None if criterion is None else asdict(criterion)
 
 
 def _in_full(params: BaseModel) -> dict[str, Any]:
@@ -153,7 +159,26 @@ class _Checker:
             self.runnable(strategy, scenario, ("strategies", i))
             self.campaign_check(strategy, resolved, ("strategies", i), f"({strategy.label})")
         self.variants(resolved)
+        self.videos(resolved)
         return resolved
+
+    def videos(self, spec: CampaignSpec) -> None:
+        """A campaign that films its traced trials needs the video extra and a camera its scene has: said at
+        validation, with the line, as the run would refuse it."""
+        video = spec.video_spec()
+        if video is None or not spec.trace_trials:
+            return
+        from pih.video import require_encoder
+        from pih.video.cameras import refuse_unknown_cameras
+
+        at: tuple[Any, ...] = ("video",)
+        try:
+            require_encoder("video:")
+            scenarios = [arm.scenario for arm in spec.arms()]
+            refuse_unknown_cameras(video.camera, scenarios, lambda s: build_scene(s).model,
+                                   what="video.camera:")  # fmt: skip
+        except InputError as exc:
+            raise InputError(f"{self.doc.locate(at)}: {exc}") from None
 
     # ------------------------------------------------------------------ pieces
 

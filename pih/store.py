@@ -23,7 +23,7 @@ MANIFEST = "manifest.json"
 SCENE_XML = "scene.xml"
 TRIALS = "trials.jsonl"
 LOCK = ".lock"
-ARTIFACT_FOLDERS = ("traces", "images")
+ARTIFACT_FOLDERS = ("traces", "images", "videos")
 TMP_SUFFIX = ".tmp"
 _CUT_TRIAL = re.compile(r'^\{"trial":\s*(\d+),\s*"strategy":\s*("(?:[^"\\]|\\.)*")')
 
@@ -36,7 +36,7 @@ def trace_name(trial: int, label: str) -> str:
 class Artifact:
     """A file a trial produced beside its row: the store writes it as `<folder>/<name>`."""
 
-    folder: Literal["traces", "images"]
+    folder: Literal["traces", "images", "videos"]
     name: str
     data: bytes
 

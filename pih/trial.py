@@ -3,7 +3,8 @@
 This is the one place that joins scene, sensors, robot and strategy (`open_rig` is shared with dataset
 collection). The row's ground-truth and contract fields are written last, after the strategy is done; a
 strategy that writes one of them (through `Outcome.info` or the rig's notes) gets an `error` row. Traces leave
-the trial as artifacts, never inside the row.
+the trial as artifacts, never inside the row; so do videos (`pih.video`), rendered once the row is made from copies
+of the state taken while the trial ran.
 """
 
 from __future__ import annotations
@@ -11,9 +12,10 @@ from __future__ import annotations
 import time
 import traceback
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pih.config import LimitsSpec, ScenarioSpec, StrategySpec, spec_hash
+from pih.config.campaign import VIDEO_FPS, VideoSpec
 from pih.rows import Row, RowKey, finite_or_null, is_reserved, json_value
 from pih.seeding import sensor_rng, strategy_rng
 from pih.sim.rig import InvalidSimulation, Rig, StateTampered, TrialStop
@@ -22,6 +24,9 @@ from pih.sim.scenes import BuiltScene, build_scene
 from pih.sim.sensors import SENSORS, Sensor
 from pih.store import Artifact, trace_name
 from pih.strategies import STRATEGIES
+
+if TYPE_CHECKING:
+    from pih.video.capture import FrameRecorder
 
 
 @dataclass(frozen=True)
@@ -36,6 +41,7 @@ class TrialTask:
     limits: LimitsSpec
     trace: bool = False
     variant: str | None = None
+    video: VideoSpec | None = None  # film the trial (`pih.video`); its row is the same either way
 
     @property
     def key(self) -> RowKey:
@@ -71,7 +77,7 @@ def open_rig(
 ) -> tuple[Rig, Robot]:
     """A fresh rig on the scenario's scene, its sensors each with its own noise stream, and the robot on it.
 
-    `rig_class` lets a benchmark substitute an instrumented rig; trials always use `Rig`.
+    `rig_class` lets a benchmark substitute an instrumented rig; trials use `Rig`, or, filmed, `ObservedRig`.
     """
     scene = scene_for(scenario)
     sensors: dict[str, Sensor] = {}
@@ -110,9 +116,11 @@ def _untouched(rig: Rig, status: str, reason: str) -> tuple[str, str]:
 
 
 def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig] = Rig) -> TrialResult:
-    """The trial's row (DESIGN.md section 3) and, with `trace` (default: the task's), its time series."""
+    """The trial's row (DESIGN.md section 3) and, with `trace` (default: the task's), its time series; with the
+    task's `video`, its video too (not on an instrumented rig: a benchmark films nothing)."""
     wall_start = time.perf_counter()
     trace = task.trace if trace is None else trace
+    video = task.video if rig_class is Rig else None  # an instrumented rig (pih bench) films nothing
     label = task.strategy.label
     row: Row = {
         "trial": task.trial,
@@ -124,11 +132,15 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
     }
     rig: Rig | None = None
     robot: Robot | None = None
+    recorder: FrameRecorder | None = None
     status, success, reason, info = "ok", False, "", {}
     try:
         rig, robot = open_rig(task.scenario, limits=task.limits, seed=task.seed, label=label, trace=trace,
-                              rig_class=rig_class)  # fmt: skip
+                              rig_class=rig_class if video is None else _observed_rig())  # fmt: skip
+        recorder = None if video is None else _recorder(rig, video)
         place(rig, robot, task.initial_error)
+        if recorder is not None:
+            recorder.observe()  # the first frame: the start the strategy gets
         strategy = STRATEGIES.get(task.strategy.name).from_dict(task.strategy.params)
         outcome = strategy.run(robot, strategy_rng(task.seed, label))
         reason, info = outcome.reason, outcome.info
@@ -146,6 +158,8 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
         reason = f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=-3)}"
     if rig is not None and rig.armed:  # an error row too: a changed model must not reach the next trial
         status, reason = _untouched(rig, status, reason)
+    if recorder is not None:
+        recorder.finish()  # the frames a trial ended by a stop still owes: its final state
     if rig is not None and isinstance(rig.failure, StateTampered):
         _SCENES.pop(spec_hash(task.scenario), None)  # the next trial here gets the scene as built, not as changed
     own: dict[str, Any] = {**(rig.notes if rig is not None else {}), **info}  # notes survive a stop
@@ -178,4 +192,38 @@ def run_trial(task: TrialTask, *, trace: bool | None = None, rig_class: type[Rig
         for index, (frame, truth) in enumerate(rig.frames):
             name = f"{trace_name(task.trial, label).removesuffix('.csv')}-{index:02d}-{frame.camera}.png"
             artifacts.append(Artifact("images", name, annotated_png(frame, truth)))
+    if video is not None and recorder is not None and recorder.snapshots and rig is not None:
+        artifacts.append(_video(task, video, rig, recorder))
     return TrialResult(row, artifacts)
+
+
+def _observed_rig() -> type[Rig]:
+    """The rig of a filmed trial: `Rig` with observers (`pih.video.capture.ObservedRig`)."""
+    from pih.video.capture import ObservedRig
+
+    return ObservedRig
+
+
+def _recorder(rig: Rig, video: VideoSpec) -> FrameRecorder:
+    """A frame recorder observing `rig` (an `ObservedRig`) every `speed / fps` simulated seconds."""
+    from pih.video.capture import FrameRecorder, ObservedRig
+
+    assert isinstance(rig, ObservedRig)
+    recorder = FrameRecorder(rig, interval_s=video.speed / VIDEO_FPS)
+    rig.add_observer(recorder.observe)
+    return recorder
+
+
+def _video(task: TrialTask, video: VideoSpec, rig: Rig, recorder: FrameRecorder) -> Artifact:
+    """The filmed trial's MP4, rendered from the recorder's copies of its state after the row was made, under the
+    light condition the trial drew (if any)."""
+    from pih.video import video_name
+    from pih.video.cameras import choose_camera
+    from pih.video.render import film
+
+    camera = choose_camera(video.camera, task.scenario, rig.model, what="video.camera")
+    light = task.initial_error.get("light")
+    condition = rig.lighting.get(str(light)) if light is not None else None
+    data, _ = film(rig.model, recorder.snapshots, camera=camera, light=condition, speed=video.speed,
+                   lines=[f"trial {task.trial} · {task.strategy.label}"])  # fmt: skip
+    return Artifact("videos", video_name(task.trial, task.strategy.label), data)

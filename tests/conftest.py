@@ -3,12 +3,17 @@ classifiers every test that needs a model shares; a carriage on a scenario for p
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
 import yaml
 
 REPO = Path(__file__).resolve().parents[1]
+# Reports in tests write their figures as PNG only (PDF and SVG take twice the PNG's time); the figure tests
+# (tests/report/test_figure_check.py) ask for all three. Set here, not in a fixture, so module-scoped runs and
+# subprocesses see it too.
+os.environ.setdefault("PIH_FIGURE_FORMATS", "png")
 
 
 def small_campaign(**overrides) -> dict:

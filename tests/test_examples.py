@@ -141,6 +141,16 @@ def test_the_readme_quickstart_campaign_runs(project: Path) -> None:
     assert (project / out / "report.md").is_file()
 
 
+def test_the_readme_video_example_films_the_quickstart_trial_it_names(project: Path) -> None:
+    pytest.importorskip("imageio_ffmpeg")
+    block = next(b for b in readme_blocks("bash") if "--video" in b)
+    runs: dict[str, list[str]] = {}
+    pih(readme_blocks("bash")[0].split("&&")[-1].strip(), runs)  # the Quickstart's run, the one it names
+    for line in [line.strip() for line in block.splitlines() if line.strip()]:
+        pih(line, runs)
+    assert (project / "trial0.mp4").stat().st_size > 10_000
+
+
 def test_the_readme_campaign_and_scenario_files_validate(project: Path) -> None:
     campaign, scenario = (block for block in readme_blocks("yaml") if block.startswith("name:"))
     (project / "configs" / "scenarios" / "readme_scenario.yaml").write_text(

@@ -10,7 +10,8 @@ from tests.conftest import REPO
 PACKAGE = REPO / "pih"
 LOWER = ("pih.errors", "pih.registry", "pih.seeding", "pih.rows", "pih.config", "pih.store", "pih.sampling",
          "pih.report", "pih.vision", "pih.cards")  # fmt: skip
-HIGHER = ("pih.sim", "pih.strategies", "pih.learn", "pih.load", "pih.trial", "pih.run", "pih.cli", "pih.bench")
+HIGHER = ("pih.sim", "pih.video", "pih.strategies", "pih.learn", "pih.load", "pih.trial", "pih.run", "pih.api",
+          "pih.cli", "pih.bench")  # fmt: skip
 
 
 def module_imports() -> dict[str, set[str]]:

@@ -17,6 +17,7 @@ import yaml
 from typer.testing import CliRunner
 
 from pih.cli import app
+from pih.report.figure_file import checking_figures
 from pih.rows import differing_fields, row_key
 from tests.conftest import REPO
 
@@ -49,10 +50,11 @@ def shipped_run(tiny_models, tmp_path_factory):
             out = folder / "run"
             trials = str(TRIALS.get(name, 4))
             tiny = ["--models", str(models["ga"].path.parent)] if name == "huang_circular" else []
-            result = CliRunner().invoke(
-                app, ["run", "campaign", str(path), "--trials", trials, "--out", str(out), "--jobs", "2", *tiny]
-            )
-            assert result.exit_code == 0, result.output
+            with checking_figures(strict=True):  # the figure test: a figure a reader would stumble on fails here
+                result = CliRunner().invoke(
+                    app, ["run", "campaign", str(path), "--trials", trials, "--out", str(out), "--jobs", "2", *tiny]
+                )
+            assert result.exit_code == 0, f"{result.output}\n{result.exception!r}"
             runs[name] = out
         return runs[name]
 
@@ -90,6 +92,16 @@ def test_car_vertical_writes_table_ii_the_diagnosis_and_figures_14_15_9(shipped_
             f"contacts-trial-0-{slug}.png"} <= names  # fmt: skip
     rows = pd.read_json(run / "trials.jsonl", lines=True)
     assert rows["status"].eq("ok").all() and (rows["max_penetration_mm"] < 0.01).all()
+    # the summary's headline, Table II's "all" row and figure 14 count by one criterion, the paper's, and say so
+    summary = pd.read_csv(run / "summary.csv").set_index("strategy")
+    for label, group in rows.groupby("strategy"):
+        released = int(group["released_attempt"].notna().sum())
+        assert summary.loc[label, "criterion"] == "released within three attempts"
+        assert summary.loc[label, "headline_successes"] == released
+        assert summary.loc[label, "successes"] == int(group["success"].sum())  # ground truth beside
+        assert f"| all | 2 | {100 * released / 2:.1f} % (n = 2: too few for an interval) |" in report
+    assert "success (95 % CI), by the criterion named" in report and ": released within three attempts |" in report
+    assert "by the attempt that succeeded (released within three attempts, the paper's criterion)" in report
 
 
 def test_car_contact_estimation_writes_table_i(shipped_run) -> None:

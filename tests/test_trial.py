@@ -3,6 +3,7 @@ A strategy cannot write its own success: the ground-truth and contract fields ar
 
 from __future__ import annotations
 
+import pandas as pd
 import pytest
 
 from pih.load import load_campaign
@@ -120,5 +121,6 @@ def test_lying_strategies_get_no_success_through_the_cli(broken_registered, writ
     out = tmp_path / "run"
     result = CliRunner().invoke(app, ["run", "campaign", str(write_campaign(data)), "--out", str(out), "--jobs", "1"])
     assert result.exit_code == 0, result.output
-    summary = (out / "summary.csv").read_text().splitlines()
-    assert [line.split(",")[:3] for line in summary[1:]] == [["lies_in_outcome", "2", "0"], ["lies_in_notes", "2", "0"]]
+    summary = pd.read_csv(out / "summary.csv")
+    assert summary[["strategy", "trials", "successes", "headline_successes"]].values.tolist() == [
+        ["lies_in_outcome", 2, 0, 0], ["lies_in_notes", 2, 0, 0]]  # fmt: skip

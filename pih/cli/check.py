@@ -80,7 +80,8 @@ def check(
     libraries and machine floating point are the blessed reference's, else paired tests against its rows.
 
     Exit 0 when every expectation holds, 1 when one falls outside (a table says which), 2 for bad input.
-    A campaign that ran here gets its report (summary.csv, report.md, figures) in its run directory.
+    The verdicts are kept in the run directory (check.json) and its report (summary.csv, report.md, figures,
+    report.html with the verdicts) is written there, for a campaign that ran here and a run directory alike.
 
     \b
     Examples (from the repository root, in this order):
@@ -108,11 +109,17 @@ def check(
     run_dirs = []
     for item in targets:
         run_dir = item.run_dir
+        made = run_dir is None
         if run_dir is None:
             run_dir = run_target(item, jobs=jobs or default_jobs(), executor=executor, options=options,
                                  configs=configs, models=models)  # fmt: skip
-            write_report(run_dir)
-        found, mode = judge(item, run_dir)
+        stored = False
+        try:
+            found, mode = judge(item, run_dir)
+            stored = store_verdicts(run_dir, item.path, mode, found)
+        finally:  # a run made here gets its report even if judging it failed; with the verdicts where stored
+            if made or stored:
+                write_report(run_dir)
         print_results(item.spec.name, mode, found)
         blessed = item.spec.expect.blessed if item.spec.expect else None
         reference = Path(blessed.run) if blessed else None
@@ -312,11 +319,26 @@ def judge(item: Target, run_dir: RunDirectory) -> tuple[list[CheckResult], str]:
 
 
 def write_report(run_dir: RunDirectory) -> None:
-    """The report `pih report RUN_DIR` writes (summary.csv, report.md, figures), into a run `pih check` made."""
+    """The report `pih report RUN_DIR` writes (summary.csv, report.md, figures, report.html), into a run `pih check`
+    made or judged: after the verdicts are stored, so report.html shows them."""
     from pih.report.build import build_report
 
-    build_report(run_dir)
-    stderr.print(f"report: {run_dir.path / 'report.md'}")
+    built = build_report(run_dir)
+    stderr.print(f"report: {built.html or run_dir.path / 'report.md'}")
+
+
+def store_verdicts(run_dir: RunDirectory, campaign: Path, mode: str, results: list[CheckResult]) -> bool:
+    """Keep the verdicts in the run directory (check.json, for its report.html); a directory this user cannot
+    write (a shared reference run) is said, not an error: the check itself stands."""
+    from pih.report.verdicts import write_verdicts
+
+    try:
+        written = write_verdicts(run_dir, campaign_file=campaign, mode=mode, results=results)
+    except OSError as exc:
+        stderr.print(f"warning: the verdicts were not stored in {run_dir.path} ({exc})")
+        return False
+    stderr.print(f"verdicts: {written}")
+    return True
 
 
 def finished_run(run_dir: RunDirectory, campaign: Path) -> tuple[dict, list[Row]]:

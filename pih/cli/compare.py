@@ -15,6 +15,15 @@ def compare(
     run_a: Annotated[Path, typer.Argument(metavar="RUN_A", help="The run to compare against (before a change).")],
     run_b: Annotated[Path, typer.Argument(metavar="RUN_B", help="The run compared (after it).")],
     csv: Annotated[bool, typer.Option("--csv", help="Print one CSV row per arm instead of Markdown.")] = False,
+    html: Annotated[
+        Path | None,
+        typer.Option(
+            "--html",
+            metavar="FILE",
+            help="Also write the comparison as one offline page: both runs' tables side by side, the paired tests, "
+            "and the flipped trials with the command that replays each in either run.",
+        ),
+    ] = None,
 ) -> None:
     """Compare two runs of one campaign trial by trial, on the starts they share: success rates with McNemar's
     exact p-value, mean-time difference with a paired bootstrap interval, and the trials whose outcome flipped
@@ -23,8 +32,9 @@ def compare(
     Reads only the two run directories: no MuJoCo is loaded.
 
     \b
-    Example (two run directories `pih run campaign quickstart` printed):
+    Examples (two run directories `pih run campaign quickstart` printed):
     pih compare results/quickstart/20261214-101500-1a2b3c4d results/quickstart/20261215-093000-5e6f7a8b
+    pih compare --html cmp.html results/quickstart/20261214-101500-1a2b3c4d results/quickstart/20261215-093000-5e6f7a8b
     """
     from pih.errors import InputError
     from pih.report.compare import compare_runs, comparison_frame, comparison_markdown
@@ -50,6 +60,15 @@ def compare(
             f"{run_a} and {run_b} share no trial with the same start (arms in common: "
             f"{', '.join(a.label for a in result.arms) or 'none'}); compare two runs of one campaign and seed"
         )
+    if html is not None:
+        from pih.config.editing import write_atomically
+        from pih.report.html_compare import compare_page
+
+        if html.is_dir():
+            raise InputError(f"--html {html}: a folder; name the page's file (e.g. {html / 'compare.html'})")
+        html.parent.mkdir(parents=True, exist_ok=True)
+        write_atomically(html, compare_page(result, *views, run_a=run_a, run_b=run_b, out=html))
+        typer.echo(f"HTML: {html}", err=True)
     if csv:
         typer.echo(comparison_frame(result).to_csv(index=False), nl=False)
     else:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -21,6 +21,10 @@ from pih.cli.common import (
     stderr,
     trust_pickles,
 )
+
+if TYPE_CHECKING:
+    from pih.config.campaign import VideoSpec
+    from pih.trial import TrialTask
 
 app = typer.Typer(
     help="Run a campaign, or replay one trial of a run directory.\n\nExample: pih run campaign quickstart --jobs 2",
@@ -65,16 +69,13 @@ def campaign(
     pih run campaign quickstart --jobs 2
     pih run campaign quickstart --executor dask --jobs 2
     """
-    from pih.cli.launch import default_run_dir, new_run_files
+    from pih.api import prepare_run
     from pih.cli.progress import TrialProgress
     from pih.config.project import find_campaign
     from pih.errors import ExecutorFailed, InputError
-    from pih.load import load_campaign
     from pih.report.build import build_report
     from pih.run.executors import default_jobs
-    from pih.run.plan import select_strategies
     from pih.run.runner import CampaignInterrupted, run_campaign
-    from pih.store import RunDirectory
 
     path = find_campaign(path, configs=configs)
     if resume and out is None:
@@ -82,13 +83,8 @@ def campaign(
     if address is not None and executor is None:
         raise InputError(f"--address {address}: names a cluster's scheduler; it needs --executor dask")
     trust_pickles(pickles)  # before the campaign's models are checked and any worker starts
-    spec = load_campaign(path, trials=trials, seed=seed, configs=configs, models=models)
-    selected = select_strategies(spec, strategy)
-    run_dir = RunDirectory(out or default_run_dir(spec))
-    manifest, scene_xml = (
-        (None, None)
-        if resume
-        else new_run_files(spec, path, configs=configs, models=models, selected=selected if strategy else None)
+    spec, run_dir, manifest, scene_xml = prepare_run(
+        path, trials=trials, seed=seed, out=out, resume=resume, strategies=strategy, configs=configs, models=models
     )
     progress = TrialProgress(spec.name)
     try:
@@ -140,16 +136,33 @@ def trial(
     trace: Annotated[
         bool, typer.Option("--trace", help="Save the time series to RUN_DIR/traces/ (`pih report RUN_DIR` draws it).")
     ] = False,
+    video: Annotated[
+        Path | None,
+        typer.Option("--video", metavar="FILE.mp4", help="Also film the replay into FILE (H.264; the video extra)."),
+    ] = None,
+    camera: Annotated[
+        str | None,
+        typer.Option(metavar="NAME", help="Camera of --video: a view of the scene or a camera of its model."),
+    ] = None,
+    speed: Annotated[
+        float | None,
+        typer.Option(metavar="S", help="Speed of --video against real time: 0.25 is four times slower [default: 1]."),
+    ] = None,
     pickles: TrustPicklesOption = False,
 ) -> None:
     """Replay one trial of a run directory from its manifest and check it reproduces the recorded row.
 
-    Exits 1 if the replayed row differs from the recorded one (wall time aside).
+    Exits 1 if the replayed row differs from the recorded one (wall time aside). With --video FILE.mp4 (the video
+    extra: pip install -e ".[video]") the replay is also filmed, rendered offscreen once its row is made, which
+    filming never changes: 30 frames a second of video, the simulated time and the wrist's force on each frame;
+    --speed 0.25 plays it four times slower, --camera NAME films it from another view.
 
     \b
     Example (on the run directory `pih run campaign quickstart` printed):
     pih run trial results/quickstart/20261214-101500-1a2b3c4d --trial 3 --strategy "Archimedes spiral" --trace
     """
+    import dataclasses
+
     from pih.errors import CheckFailed, InputError
     from pih.load import campaign_from_manifest
     from pih.rows import differing_fields
@@ -158,6 +171,11 @@ def trial(
     from pih.trial import run_trial
 
     trust_pickles(pickles)
+    if video is None and (camera is not None or speed is not None):
+        given = " and ".join(f for f, v in (("--camera", camera), ("--speed", speed)) if v is not None)
+        raise InputError(f"{given} set how --video films the replay; give --video FILE.mp4 too")
+    if video is not None:
+        _refuse_unwritable_video(video, speed)
     directory = RunDirectory(run_dir)
     spec = campaign_from_manifest(directory.read_manifest(), source=str(directory.manifest_path))
     if index >= spec.trials:
@@ -167,13 +185,22 @@ def trial(
     if len(tasks) > 1:
         labels = ", ".join(repr(t.strategy.label) for t in tasks)
         raise InputError(f"--strategy {strategy!r} names {len(tasks)} arms of this run; give one label: {labels}")
-    task = tasks[0]
+    filming = None if video is None else _filming(tasks[0], spec.limits.time_budget_s, camera, speed)
+    task = dataclasses.replace(tasks[0], video=filming)  # only a replay asked to film one is filmed
     recorded, _ = directory.read_rows()  # a corrupt run is refused before anything replays
     result = run_trial(task, trace=trace)
     typer.echo(json.dumps(result.row, indent=2, sort_keys=True))
     for artifact in result.artifacts:
+        if artifact.folder == "videos" and video is not None and task.video is not None:
+            _write_video(video, artifact.data)
+            frames = task.video.frames_for(result.row["time_s"])
+            typer.echo(f"video: {video} ({frames} frames, {frames / 30:.1f} s at 30 fps, {task.video.speed:g}x real "
+                       f"time, camera {task.video.camera or 'the scene default'})", err=True)  # fmt: skip
+            continue
         typer.echo(f"{artifact.folder[:-1]}: {directory.write_artifact(artifact)}", err=True)
-    if result.artifacts:
+    if task.video is not None and not any(a.folder == "videos" for a in result.artifacts):
+        typer.echo(f"no video: the trial ended before its strategy started ({result.row['reason']})", err=True)
+    if any(a.folder != "videos" for a in result.artifacts):
         typer.echo(f"pih report {directory.path} draws it with the run's figures (trial-{index}-...png)", err=True)
     match = [r for r in recorded if r["trial"] == index and r["strategy"] == task.strategy.label]
     if not match:
@@ -183,3 +210,51 @@ def trial(
     if differences:
         raise CheckFailed(f"replay differs from the recorded row in: {', '.join(differences)}")
     typer.echo("replay identical to the recorded row", err=True)
+
+
+def _refuse_unwritable_video(video: Path, speed: float | None) -> None:
+    """--video FILE.mp4 and --speed as `pih run trial` takes them, and the encoder installed: InputError if not."""
+    import math
+
+    from pih.errors import InputError
+    from pih.video import require_encoder
+
+    if video.suffix.lower() != ".mp4":
+        raise InputError(f"--video {video}: the file must end in .mp4 (an H.264 MP4)")
+    if video.is_dir() or not (video.parent if str(video.parent) else Path(".")).is_dir():
+        raise InputError(f"--video {video}: {'a folder' if video.is_dir() else f'no folder {video.parent}'}; name an "
+                         ".mp4 file in an existing folder")  # fmt: skip
+    if speed is not None and not (math.isfinite(speed) and speed > 0):
+        raise InputError(f"--speed {speed}: must be a positive number (0.25 plays four times slower)")
+    require_encoder("--video")
+
+
+def _filming(task: TrialTask, budget_s: float, camera: str | None, speed: float | None) -> VideoSpec:
+    """The video --camera and --speed ask for, its camera checked against the trial's scene."""
+    from pih.config.campaign import VideoSpec
+    from pih.errors import InputError
+    from pih.trial import scene_for
+    from pih.video.cameras import choose_camera
+
+    choose_camera(camera, task.scenario, scene_for(task.scenario).model, what="--camera")
+    filming = VideoSpec(speed=1.0 if speed is None else speed, camera=camera)
+    try:
+        filming.refuse_too_long(budget_s, what="--speed")
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
+    return filming
+
+
+def _write_video(video: Path, data: bytes) -> None:
+    """Write the MP4 atomically (a temporary file beside it, renamed)."""
+    import os
+
+    from pih.errors import InputError
+
+    tmp = video.with_name(video.name + ".tmp")
+    try:
+        tmp.write_bytes(data)
+        os.replace(tmp, video)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise InputError(f"--video {video}: cannot write it ({exc.strerror or exc})") from None

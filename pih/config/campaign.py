@@ -7,7 +7,7 @@ from typing import Annotated, Any
 
 from pydantic import Field, NonNegativeFloat, NonNegativeInt, PositiveFloat, PositiveInt, model_validator
 
-from pih.config.base import Strict, deep_merge, spec_hash
+from pih.config.base import Strict, added_key, deep_merge, spec_hash
 from pih.config.expect import ExpectSpec
 from pih.config.samplers import InitialErrorSpec
 from pih.config.scenario import ScenarioSpec
@@ -18,6 +18,8 @@ LABEL_MAX = 80  # characters of a strategy label: with a variant's name and a tr
 VARIANT_MAX = 60
 NAME_MAX = 100  # a campaign's name: the results/<name>/ folder
 MAX_ROWS = 1_000_000  # rows one run may hold (trials × arms): a larger study is several campaigns (other seeds)
+VIDEO_FPS = 30  # frames per second of video time (pih.video)
+MAX_VIDEO_FRAMES = 36_000  # frames one trial's video may hold: 20 minutes at 30 fps
 
 
 class LimitsSpec(Strict):
@@ -26,6 +28,29 @@ class LimitsSpec(Strict):
     time_budget_s: PositiveFloat = 60.0
     max_force_n: PositiveFloat = 50.0
     max_moment_nm: PositiveFloat = 5.0
+
+
+class VideoSpec(Strict):
+    """A video of a trial (`pih.video`, the `video` extra): filmed by `camera` (a view the scene declares, or a
+    camera of its model; none: the scene's default, which frames the contact), played at `speed` × real time
+    (0.25: four times slower), 30 frames a second of video."""
+
+    speed: PositiveFloat = 1.0
+    camera: Annotated[str, Field(min_length=1)] | None = None
+
+    def frames_for(self, duration_s: float) -> int:
+        """Frames of a trial that ran `duration_s` simulated seconds: one at t = 0 and one every speed / fps."""
+        return int((duration_s + 1e-9) * VIDEO_FPS / self.speed) + 1
+
+    def refuse_too_long(self, budget_s: float, *, what: str) -> None:
+        """ValueError when a trial using its whole time budget would make more than MAX_VIDEO_FRAMES frames."""
+        frames, minutes = self.frames_for(budget_s), MAX_VIDEO_FRAMES // VIDEO_FPS // 60
+        if frames > MAX_VIDEO_FRAMES:
+            raise ValueError(
+                f"{what} {self.speed:g}: a trial of the {budget_s:g} s time budget would make {frames:,} frames at "
+                f"{VIDEO_FPS} fps, and a video holds at most {MAX_VIDEO_FRAMES:,} ({minutes} min); the slowest speed "
+                f"for this budget is {budget_s * VIDEO_FPS / (MAX_VIDEO_FRAMES - 1):.3g}"
+            )
 
 
 class StrategySpec(Strict):
@@ -101,6 +126,9 @@ class CampaignSpec(Strict):
     strategies: Annotated[list[StrategySpec], Field(min_length=1)]
     reference: ReferenceSpec | None = None
     trace_trials: list[NonNegativeInt] = []
+    # A video of each traced trial, `videos/trial-<i>-<label>.mp4`: `true`, or `{speed: 0.25, camera: side}`. Left out
+    # of the dump while false, so campaigns without videos keep their hashes.
+    video: bool | VideoSpec = added_key(False)
     variants: list[VariantSpec] = []
     # What `pih check` holds a run to. Left out of the dump, so neither the hash nor a run's manifest changes when
     # a campaign is blessed: the expectations are read from the campaign file when a run is checked.
@@ -146,6 +174,22 @@ class CampaignSpec(Strict):
                     f"{close_matches(label, labels)}; labels: {', '.join(labels)}"
                 )
         return self
+
+    @model_validator(mode="after")
+    def _video_of_traced_trials(self) -> CampaignSpec:
+        video = self.video_spec()
+        if video is None:
+            return self
+        if not self.trace_trials:
+            raise ValueError("video: films the traced trials, and trace_trials names none (e.g. trace_trials: [0])")
+        video.refuse_too_long(self.limits.time_budget_s, what="video.speed:")
+        return self
+
+    def video_spec(self) -> VideoSpec | None:
+        """The video each traced trial gets (`video: true` is the defaults), or None."""
+        if self.video is False:
+            return None
+        return VideoSpec() if self.video is True else self.video
 
     def row_count(self) -> int:
         """Rows a full run writes: trials × arms."""

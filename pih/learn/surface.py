@@ -36,12 +36,13 @@ def cv_surface(fitness: Fitness, spec: SurfaceSpec, *, on_step: Progress | None 
 
 
 def write_surface(spec: TrainingSpec, surface: pd.DataFrame, results: list[SearchResult], out: Path) -> Path:
-    """Write `cv_surface.csv` and `cv_surface.png` (the searches' optima and the paper's marked) into `out`; return
-    the figure's path."""
+    """Write `cv_surface.csv` and the figure `cv_surface.png` (with its PDF and SVG beside; the searches' optima and
+    the paper's marked) into `out`; return the PNG's path."""
     surface.to_csv(out / SURFACE_CSV, index=False)
     optima = {r.method: (r.C, r.gamma, r.cv_accuracy) for r in results}
     paper = {method: (ref.C, ref.gamma) for method, ref in spec.reference.items()}
     grid = (spec.searches.grid.C, spec.searches.grid.gamma) if spec.searches.grid else None
-    return cv_surface_figure(
+    figure = cv_surface_figure(
         surface, optima=optima, paper=paper, grid=grid, folds=spec.cv_folds, target=out / SURFACE_PNG
     )
+    return figure.png

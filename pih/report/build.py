@@ -11,7 +11,10 @@ from pathlib import Path
 
 import pandas as pd
 
+from pih.report.figure_file import FigureFile
 from pih.report.figures import write_figures
+from pih.report.flat import write_trials_csv
+from pih.report.html import write_html
 from pih.report.markdown import report_blocks
 from pih.report.sections import sections_for
 from pih.report.summary import summarise
@@ -26,8 +29,9 @@ class Report:
     view: RunView
     markdown: str
     cut: CutLine | None
-    figures: list[Path]
+    figures: list[FigureFile]
     latex: list[Path] = field(default_factory=list)  # tables/<name>.tex, with --latex
+    html: Path | None = None  # report.html
 
 
 def build_report(run_dir: RunDirectory, *, latex: bool = False) -> Report:
@@ -45,6 +49,7 @@ def build_report(run_dir: RunDirectory, *, latex: bool = False) -> Report:
     blocks = report_blocks(summary, view, sections, figures)
     markdown = markdown_text(blocks)
     run_dir.write_text("summary.csv", summary.to_csv(index=False))
+    write_trials_csv(run_dir, rows)  # trials.csv (and trials-<field>.csv): the rows flattened
     run_dir.write_text("report.md", markdown)
     written = []
     if latex:
@@ -52,4 +57,5 @@ def build_report(run_dir: RunDirectory, *, latex: bool = False) -> Report:
 
         title = str(view.campaign.get("name", run_dir.path.name))
         written = write_latex_tables(run_dir, tables_of(blocks), title=title)
-    return Report(summary=summary, view=view, markdown=markdown, cut=cut, figures=figures, latex=written)
+    html = write_html(run_dir, view=view, blocks=blocks, figures=figures)  # report.html, from the same blocks
+    return Report(summary=summary, view=view, markdown=markdown, cut=cut, figures=figures, latex=written, html=html)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 
 def _missing(value: float | None) -> bool:
@@ -14,9 +15,27 @@ def pct(value: float | None) -> str:
     return "–" if _missing(value) else f"{100 * value:.1f} %"
 
 
-def rate_cell(rate: float | None, low: float | None, high: float | None) -> str:
-    """A rate with its interval: "80.5 % [73.1 %, 86.3 %]"; a missing rate → "–"."""
-    return "–" if _missing(rate) else f"{pct(rate)} [{pct(low)}, {pct(high)}]"
+# Below this many trials an interval says little (a Wilson interval at 5/5 is [56.6 %, 100 %], a t or bootstrap
+# interval of 2 or 3 times is noise): the cell gives the value and says so, rather than an interval.
+MIN_TRIALS_FOR_INTERVAL = 10
+
+
+def interval_text(low: float | None, high: float | None, n: int | None, form: Callable[[float | None], str]) -> str:
+    """The interval as "[low, high]" in `form`, or, over fewer than MIN_TRIALS_FOR_INTERVAL trials, a warning."""
+    if n is not None and n < MIN_TRIALS_FOR_INTERVAL:
+        return f"(n = {n}: too few for an interval)"
+    return f"[{form(low)}, {form(high)}]"
+
+
+def rate_cell(rate: float | None, low: float | None, high: float | None, n: int | None = None) -> str:
+    """A rate with its interval: "80.5 % [73.1 %, 86.3 %]"; over `n` < 10 trials "100.0 % (n = 5: too few for an
+    interval)"; a missing rate → "–"."""
+    return "–" if _missing(rate) else f"{pct(rate)} {interval_text(low, high, n, pct)}"
+
+
+def mean_cell(mean: float | None, low: float | None, high: float | None, n: int | None = None) -> str:
+    """A mean with its interval, as `rate_cell` does for rates ("4.21 [3.80, 4.62]")."""
+    return "–" if _missing(mean) else f"{num(mean)} {interval_text(low, high, n, num)}"
 
 
 def num(value: float | None) -> str:

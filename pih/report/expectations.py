@@ -63,7 +63,8 @@ def check_run(view: RunView, expect: ExpectSpec, *, reference: RunView | None = 
         if bands.success_rate is not None:
             rate = float(figures["success_rate"])
             shown = f"{pct(rate)} ({int(figures['successes'])}/{trials})"
-            results.append(CheckResult(campaign, f"{label}: success rate", shown,
+            truth = " (ground truth)" if view.arm(label).criterion else ""  # not the paper's own count (CaR's)
+            results.append(CheckResult(campaign, f"{label}: success rate{truth}", shown,
                                        f"in [{pct(bands.success_rate[0])}, {pct(bands.success_rate[1])}]",
                                        not math.isnan(rate) and in_band(bands.success_rate, rate),
                                        detects=_band_reach(bands.success_rate, blessed, "success_rate")))  # fmt: skip

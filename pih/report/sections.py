@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import ClassVar
 
 from pih.registry import Registry
+from pih.report.figure_file import FigureFile
 from pih.report.table import Block, markdown_lines
 from pih.report.view import RunView
 
@@ -35,7 +36,9 @@ class PaperSection:
         """The section's lines in report.md."""
         return markdown_lines(self.content(view, labels))
 
-    def figures(self, view: RunView, labels: list[str], folder: Path) -> list[Path]:
+    def figures(self, view: RunView, labels: list[str], folder: Path) -> list[FigureFile]:
+        """The section's figures, written into `folder` through pih.report.figure_file.save_figure (pih's style,
+        PNG, PDF and SVG, and a caption)."""
         return []
 
 

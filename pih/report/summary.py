@@ -9,10 +9,20 @@ from pih.report.stats import wilson_interval
 from pih.report.view import RunView
 
 SUMMARY_COLUMNS = [
-    "strategy", "trials", "successes", "success_rate", "ci_low", "ci_high",
+    "strategy", "trials", "criterion", "headline_successes", "headline_rate", "headline_ci_low", "headline_ci_high",
+    "successes", "success_rate", "ci_low", "ci_high",
     "mean_time_s", "median_time_s", "std_time_s", "invalid", "errors",
     "paper_success_rate", "paper_mean_time_s", "accuracy", "paper_accuracy",
 ]  # fmt: skip
+GROUND_TRUTH = "ground truth"  # the criterion of an arm whose paper gives none of its own: the scene's goal
+
+
+def criterion_hits(group: pd.DataFrame, field: str) -> int:
+    """Trials that succeeded by a paper's own rule: its field is set and not false or zero."""
+    if field not in group:
+        return 0
+    values = group[field]
+    return int(sum(1 for v in values if v is not None and not (isinstance(v, float) and np.isnan(v)) and bool(v)))
 
 
 def classification_accuracy(group: pd.DataFrame) -> float:
@@ -26,7 +36,9 @@ def classification_accuracy(group: pd.DataFrame) -> float:
 def summarise(view: RunView) -> pd.DataFrame:
     """Per arm: trials, successes, Wilson 95 % interval, time of successful trials, paper values.
 
-    A measurement (an arm whose strategy inserts nothing) has no success rate.
+    The headline columns count by the arm's paper's own criterion where its strategy declares one (CaR: released
+    within three attempts), else by ground truth; `successes`, `success_rate` and its interval are always ground
+    truth (the scene's goal). A measurement (an arm whose strategy inserts nothing) has no success rate.
     """
     reference = view.reference.get("strategies", {})
     records = []
@@ -37,11 +49,20 @@ def summarise(view: RunView) -> pd.DataFrame:
         times = group.loc[group["success"].astype(bool), "time_s"].to_numpy(dtype=float)
         low, high = wilson_interval(successes, n)
         paper = reference.get(label, {})
-        inserts = view.arm(label).inserts
+        arm = view.arm(label)
+        inserts = arm.inserts
+        criterion = arm.criterion
+        hits = criterion_hits(group, criterion["field"]) if criterion else successes
+        headline_low, headline_high = wilson_interval(hits, n) if criterion else (low, high)
         records.append(
             {
                 "strategy": label,
                 "trials": n,
+                "criterion": (criterion["name"] if criterion else GROUND_TRUTH) if inserts else "",
+                "headline_successes": hits if inserts else np.nan,
+                "headline_rate": hits / n if inserts and n else np.nan,
+                "headline_ci_low": headline_low if inserts else np.nan,
+                "headline_ci_high": headline_high if inserts else np.nan,
                 "successes": successes if inserts else np.nan,
                 "success_rate": successes / n if inserts else np.nan,
                 "ci_low": low if inserts else np.nan,

@@ -27,6 +27,7 @@ class ArmInfo:
     params: dict[str, Any] = field(default_factory=dict)  # the strategy's, the variant's merged in
     robot_params: dict[str, Any] = field(default_factory=dict)  # in full, defaults included
     sensor_params: dict[str, dict[str, Any]] = field(default_factory=dict)  # per sensor name, in full
+    criterion: dict[str, str] | None = None  # the paper's own success rule (name, field, source), where it has one
 
     @property
     def base_label(self) -> str:
@@ -53,6 +54,7 @@ def arms_of(manifest: dict[str, Any]) -> list[ArmInfo]:
                 a.get("params") or {},
                 a.get("robot_params") or {},
                 a.get("sensor_params") or {},
+                a.get("criterion"),
             )
             for a in manifest["arms"]
         ]

@@ -58,7 +58,8 @@ class Plan(Sequence[TrialTask]):
                                      peg_length_mm=self.peg_length_mm[arm_index])  # fmt: skip
         strategy = arm.strategy.model_copy(update={"label": arm.label})
         trace = trial in self.spec.trace_trials
-        return TrialTask(trial, seed, strategy, error, arm.scenario, self.spec.limits, trace, arm.variant)
+        video = self.spec.video_spec() if trace else None  # the traced trials are filmed
+        return TrialTask(trial, seed, strategy, error, arm.scenario, self.spec.limits, trace, arm.variant, video)
 
     def row_keys(self) -> Iterator[RowKey]:
         """Every task's row key, in order, without drawing a start."""

@@ -14,14 +14,14 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from pih.config import CampaignSpec, changed_keys
+from pih.config import CampaignSpec, changed_keys, spec_hash
 from pih.errors import ExecutorFailed, InputError, StorageFailed
 from pih.rows import Row, row_key
 from pih.run.executors import Executor, executor_class, make_executor
-from pih.run.plan import plan
+from pih.run.plan import Plan, plan
 from pih.run.provenance import new_manifest, now
 from pih.store import MANIFEST, SCENE_XML, CutLine, RunDirectory
-from pih.trial import TrialResult, TrialTask, run_trial
+from pih.trial import TrialResult, TrialTask, run_trial, scene_for
 
 
 class CampaignInterrupted(Exception):
@@ -74,6 +74,7 @@ def run_campaign(
     options = dict(executor_options or {})
     if executor is not None or options:
         executor_class(jobs, executor, options)  # an unknown name or option is refused before anything is written
+    refuse_unfilmable(spec, tasks)
     if resume and not run_dir.exists():
         raise InputError(f"{run_dir.path}: no run to resume ({run_dir.manifest_path.name} not found)")
     refuse_unusable(run_dir)
@@ -177,6 +178,21 @@ def _undo_start(run_dir: RunDirectory, *, created: bool) -> None:
         with contextlib.suppress(OSError):
             (run_dir.path / name).unlink()
     run_dir.discard()
+
+
+def refuse_unfilmable(spec: CampaignSpec, tasks: Plan) -> None:
+    """A campaign that films its traced trials (`video:`) needs the video extra, and its camera must be one of every
+    arm's scene: InputError before anything is written otherwise."""
+    video = spec.video_spec()
+    if video is None or not spec.trace_trials:
+        return
+    from pih.video import require_encoder
+    from pih.video.cameras import refuse_unknown_cameras
+
+    require_encoder(f"campaign {spec.name!r}: video:")
+    scenarios = {spec_hash(arm.scenario): arm.scenario for arm in tasks.arms}
+    refuse_unknown_cameras(video.camera, scenarios.values(), lambda scenario: scene_for(scenario).model,
+                           what="video.camera:")  # fmt: skip
 
 
 def refuse_unusable(run_dir: RunDirectory) -> None:

@@ -37,10 +37,22 @@ class Outcome:
     info: dict[str, Any] = field(default_factory=dict)
 
 
+@dataclass(frozen=True)
+class PaperCriterion:
+    """How the strategy's paper counted a success, where it gives its own rule: a row field the strategy writes
+    (a trial counts where the field is set and not false or zero), named and sourced. Reports make it the
+    headline, labelled, with the ground truth beside it; it never sets `success`."""
+
+    name: str  # "released within three attempts"
+    field: str  # the row field, e.g. "released_attempt"
+    source: str  # where the paper defines it, e.g. "paper 001, III-C"
+
+
 class Strategy(ABC):
     name: ClassVar[str]
     Params: ClassVar[type[StrategyParams]] = StrategyParams
     inserts: ClassVar[bool] = True  # False for a measurement (no insertion): reports show no success rate
+    criterion: ClassVar[PaperCriterion | None] = None  # the paper's own success rule, where it gives one
     robot: ClassVar[str] = "carriage"  # the robot kind whose primitives `run` drives
     needs: ClassVar[frozenset[str]] = frozenset()  # optional primitives beyond the robot's core
 

@@ -11,7 +11,7 @@ from pydantic import Field, NonNegativeInt, PositiveFloat
 
 from pih.sim.robots.carriage import Carriage
 from pih.sim.sensors.wrench import moments_at_tip
-from pih.strategies import Outcome, Strategy, StrategyParams
+from pih.strategies import Outcome, PaperCriterion, Strategy, StrategyParams
 
 MM = 1e-3
 
@@ -88,6 +88,11 @@ class CaR(Strategy):
     name = "car"
     Params = CaRParams
     needs = frozenset({"spin", "tilt"})
+    criterion = PaperCriterion(
+        name="released within three attempts",
+        field="released_attempt",
+        source="paper 001, III-C: the axial force back within 1 N of f_free while turning, the drop confirmed",
+    )
     params: CaRParams
 
     def run(self, rig: Carriage, rng: np.random.Generator) -> Outcome:

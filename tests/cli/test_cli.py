@@ -101,7 +101,8 @@ def test_run_report_and_replay(write_campaign, tmp_path: Path) -> None:
     assert manifest["campaign"]["strategies"][0]["params"]["pitch_mm"] == 0.08
     (out / "summary.csv").unlink()
     report = runner.invoke(app, ["report", str(out)])
-    assert report.exit_code == 0 and (out / "summary.csv").read_text().startswith("strategy,trials,successes")
+    summary_header = (out / "summary.csv").read_text().splitlines()[0]
+    assert report.exit_code == 0 and summary_header.startswith("strategy,trials,criterion,headline_successes")
     replay = runner.invoke(app, ["run", "trial", str(out), "--trial", "1", "--strategy", "spiral", "--trace"])
     assert replay.exit_code == 0, replay.output
     assert "replay identical" in replay.stderr

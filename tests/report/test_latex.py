@@ -65,7 +65,7 @@ def test_the_summary_table_has_its_columns_and_a_row_per_strategy_with_the_paper
     assert header == ["strategy", "trials", r"success (95\,\% CI)", "paper success", "mean time s", "median s",
                       "std s", "paper mean s", "invalid/errors"]  # fmt: skip
     assert rule == [r"\midrule"] and [r[0] for r in rows] == [r"$\mu$ 0.3", "GA-SVM", "spiral, 0.09 mm pitch"]
-    assert rows[1][2] == r"50.0\,\% [15.0\,\%, 85.0\,\%]" and rows[1][3] == r"50.0\,\%"  # simulated, then paper
+    assert rows[1][2] == r"50.0\,\% (n = 4: too few for an interval)" and rows[1][3] == r"50.0\,\%"  # then paper
     assert rows[1][4] == "2.50" and rows[1][7] == "9.55" and rows[0][3] == "--"
     assert r"Paper figures: paper\_000 \& co." in tex
     assert tex.isascii()

@@ -53,3 +53,46 @@ def test_a_measurement_has_no_success_rate_and_a_short_run_says_so() -> None:
     assert math.isnan(summary.iloc[0].success_rate) and math.isnan(summary.iloc[0].ci_low)
     text = render_report(summary, view, [], [])
     assert "this run: 3 trials (the campaign file asks for 180; --trials 3) × 1 arms; 1 of 3 trial rows" in text
+
+
+CRITERION = {"name": "released within three attempts", "field": "released_attempt", "source": "paper 001, III-C"}
+
+
+def test_the_headline_counts_by_the_papers_own_criterion_with_ground_truth_beside() -> None:
+    """12 CaR trials: 9 released by the paper's rule (1, 2 or 3), 6 of them inserted (ground truth); a spiral arm
+    beside it, with no criterion of its own, headlines its ground truth."""
+    released = [1, 1, 2, 3, None, 1, 2, 1, 1, None, 3, None]
+    inserted = [True, True, False, True, False, True, False, True, False, False, True, False]
+    rows = [
+        {"trial": i, "strategy": "CaR", "status": "ok", "success": ok, "time_s": 2.0, "reason": "",
+         "released_attempt": k}
+        for i, (k, ok) in enumerate(zip(released, inserted, strict=True))
+    ] + [{"trial": i, "strategy": "spiral", "status": "ok", "success": i < 6, "time_s": 1.0, "reason": ""}
+         for i in range(12)]  # fmt: skip
+    campaign = {"name": "c", "seed": 1, "trials": 12, "scenario": {"name": "x"},
+                "strategies": [{"label": "CaR"}, {"label": "spiral"}],
+                "reference": {"source": "paper", "strategies": {"CaR": {"success_rate": 0.8}}}}  # fmt: skip
+    arms = [{"label": "CaR", "strategy": "car", "criterion": CRITERION}, {"label": "spiral", "strategy": "spiral"}]
+    view = RunView({"campaign": campaign, "arms": arms, "status": "complete"}, rows)
+    summary = summarise(view).set_index("strategy")
+    car, spiral = summary.loc["CaR"], summary.loc["spiral"]
+    assert (car.criterion, car.headline_successes, car.successes) == ("released within three attempts", 9, 6)
+    assert car.headline_rate == pytest.approx(0.75) and car.success_rate == pytest.approx(0.5)
+    assert (car.headline_ci_low, car.headline_ci_high) == pytest.approx(wilson_interval(9, 12))
+    assert (spiral.criterion, spiral.headline_successes, spiral.successes) == ("ground truth", 6, 6)
+    text = render_report(summaries := summarise(view), view, [], [])
+    assert "success (95 % CI), by the criterion named | paper success | inserted, ground truth (95 % CI)" in text
+    assert "| CaR | 12 | 75.0 % [46.8 %, 91.1 %]: released within three attempts | 80.0 % | 50.0 % [" in text
+    assert "| spiral | 12 | 50.0 % [25.4 %, 74.6 %]: ground truth | – | 50.0 % [" in text
+    assert "paper's own criterion, paper 001, III-C" in text
+    assert len(summaries) == 2
+
+
+def test_a_small_sample_shows_no_interval() -> None:
+    rows = [
+        {"trial": i, "strategy": "s", "status": "ok", "success": True, "time_s": 1.0, "reason": ""} for i in range(5)
+    ]
+    campaign = {"name": "c", "seed": 1, "trials": 5, "scenario": {"name": "x"}, "strategies": [{"label": "s"}]}
+    view = RunView({"campaign": campaign, "arms": [{"label": "s", "strategy": "spiral"}], "status": "complete"}, rows)
+    text = render_report(summarise(view), view, [], [])
+    assert "| s | 5 | 100.0 % (n = 5: too few for an interval) |" in text

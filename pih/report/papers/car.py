@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from pih.report.figure_file import FigureFile
 from pih.report.figures import trace_subject
 from pih.report.papers.car_diagnosis import diagnosis_blocks
 from pih.report.papers.car_figures import (
@@ -59,7 +60,7 @@ class CaRSection(PaperSection):
             lines += ["", *diagnosis] if diagnosis else []
         return lines
 
-    def figures(self, view: RunView, labels: list[str], folder: Path) -> list[Path]:
+    def figures(self, view: RunView, labels: list[str], folder: Path) -> list[FigureFile]:
         figures = []
         for label in labels:
             group = _arm_frame(view, label)
@@ -77,17 +78,16 @@ class CaRSection(PaperSection):
                 if not trace_csv.is_file():
                     continue
                 _, _, outcome = trace_subject(view, trace_csv)
-                title = f"{label}, trial {int(trial)} ({outcome}): peg-centre path while turning"
-                figure = turning_path_figure(trace_csv, hole, title, folder / f"fig9-path-{trace_csv.stem}.png")
+                subject = f"{label}, trial {int(trial)} ({outcome})"
+                figure = turning_path_figure(trace_csv, hole, subject, folder / f"fig9-path-{trace_csv.stem}.png")
                 if figure is not None:
                     figures.append(figure)
                 attempts = group.loc[group["trial"] == trial, "attempts"].iloc[0] if "attempts" in group else None
                 if hole is None or not isinstance(attempts, list):
                     continue
                 peg = hole - (arm.fact_mm("radial_clearance") or 0.0)
-                title = f"{label}, trial {int(trial)}: the contact at the start of each attempt\n({outcome})"
                 target = folder / f"contacts-{trace_csv.stem}.png"
-                figure = contact_moves_figure(title, attempts, trace_csv, hole, peg, target)
+                figure = contact_moves_figure(subject, attempts, trace_csv, hole, peg, target)
                 if figure is not None:
                     figures.append(figure)
         return figures

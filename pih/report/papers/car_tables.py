@@ -108,9 +108,10 @@ def table_ii_blocks(label: str, group: pd.DataFrame, reference: dict[str, Any]) 
         paper = reference.get(row["row"], {})
         by_attempt = math.isnan(row["success_rate"])
         trials = f"{row['successes']} of {row['trials']}" if by_attempt else str(row["trials"])
-        inserted = (f"{row['inserted']} of {row['successes']}" if by_attempt
-                    else rate_cell(row["inserted_rate"], row["inserted_ci_low"], row["inserted_ci_high"]))  # fmt: skip
-        cells.append([row["row"], trials, rate_cell(row["success_rate"], row["ci_low"], row["ci_high"]),
+        n = row["trials"]
+        truth = rate_cell(row["inserted_rate"], row["inserted_ci_low"], row["inserted_ci_high"], n)
+        inserted = f"{row['inserted']} of {row['successes']}" if by_attempt else truth
+        cells.append([row["row"], trials, rate_cell(row["success_rate"], row["ci_low"], row["ci_high"], n),
                       pct(paper.get("success_rate")), inserted, str(row["false_releases"]), num(row["mean_time_s"]),
                       num(paper.get("mean_time_s"))])  # fmt: skip
     unmatched = sorted(set(reference) - {r["row"] for r in rows})

@@ -17,7 +17,8 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from pih.report.cells import num, pct
+from pih.report.cells import mean_cell, num, pct, rate_cell
+from pih.report.figure_file import FigureFile
 from pih.report.frames import column, ok_rows, success_times
 from pih.report.papers.huang_circular_figures import bias_sweep_figure, spiral_time_figure
 from pih.report.sections import PaperSection
@@ -63,13 +64,13 @@ def paper_row(view: RunView, arm: ArmInfo) -> dict[str, Any]:
 
 def _time_cell(times: pd.Series) -> str:
     low, high = mean_interval(times.to_numpy())
-    return f"{num(times.mean() if len(times) else None)} [{num(low)}, {num(high)}]"
+    return mean_cell(times.mean() if len(times) else None, low, high, len(times))
 
 
 def _success_cell(group: pd.DataFrame) -> str:
     n, wins = len(group), int(group["success"].sum()) if len(group) else 0
     low, high = wilson_interval(wins, n)
-    return f"{pct(wins / n if n else None)} [{pct(low)}, {pct(high)}]"
+    return rate_cell(wins / n if n else None, low, high, n)
 
 
 class SpiralSection(PaperSection):
@@ -129,7 +130,7 @@ class SpiralSection(PaperSection):
         title = "Archimedes spiral: time against pitch × speed (paper 000, Table 2 gives neither)"
         return ["", Table("spiral-time-vs-pv", header, rows, title=title, notes=notes)]
 
-    def figures(self, view: RunView, labels: list[str], folder: Path) -> list[Path]:
+    def figures(self, view: RunView, labels: list[str], folder: Path) -> list[FigureFile]:
         points = self.points(view, labels)
         if points.empty or points["pv_mm2_s"].nunique() < 2:
             return []
@@ -229,7 +230,7 @@ class PositionVectorSection(PaperSection):
             low, high = r.accuracy_low, r.accuracy_high
             speed = "–" if r.speed_mm_s is None or pd.isna(r.speed_mm_s) else f"{r.speed_mm_s:g}"
             rows.append([r.label, _pair(r.bias_force_n, r.bias_moment_nm), speed, str(r.classifications),
-                         f"{pct(r.accuracy)} [{pct(low)}, {pct(high)}]", pct(r.paper_accuracy), pct(r.radial),
+                         rate_cell(r.accuracy, low, high, r.trials), pct(r.paper_accuracy), pct(r.radial),
                          pct(r.angular), r.success, r.time, num(r.paper_s)])  # fmt: skip
         notes = [
             "Accuracy is correct / all classifications over the arm's trials (how paper 000 counts it); its 95 %"
@@ -242,7 +243,7 @@ class PositionVectorSection(PaperSection):
         title = "Position vector: classifications and the sensor's zero error (paper 000, Table 2)"
         return ["", Table("position-vector", header, rows, title=title, notes=notes)]
 
-    def figures(self, view: RunView, labels: list[str], folder: Path) -> list[Path]:
+    def figures(self, view: RunView, labels: list[str], folder: Path) -> list[FigureFile]:
         points = self.points(view, labels)
         if points.empty or points["bias_moment_nm"].dropna().nunique() < 2:
             return []

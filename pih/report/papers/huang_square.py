@@ -12,9 +12,9 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from matplotlib.figure import Figure
 
-from pih.report.cells import num, pct
+from pih.report.cells import num, pct, rate_cell
+from pih.report.figure_file import COLOURS, DOUBLE_COLUMN, FigureFile, new_figure, save_figure
 from pih.report.figures import trace_subject
 from pih.report.frames import column, mean_success_time_s, ok_rows
 from pih.report.sections import PaperSection
@@ -69,7 +69,7 @@ def table_3(view: RunView) -> Table:
             rates.append(f"{pct(found / looked)} ({found}/{looked})" if looked else "–")
         paper_error = (paper.get("values") or {}).get("corner_error_mm")
         rows.append([
-            label, str(n), f"{pct(wins / n if n else None)} [{pct(low)}, {pct(high)}]", pct(paper.get("success_rate")),
+            label, str(n), rate_cell(wins / n if n else None, low, high, n), pct(paper.get("success_rate")),
             num(column(group, "q_corner_error_mm").mean()), num(paper_error),
             num(column(group, "p_corner_error_mm").mean()), num(mean_success_time_s(group)),
             num(paper.get("mean_time_s")), rates[0], rates[1],
@@ -121,26 +121,29 @@ def table_1_markdown(view: RunView) -> list[str]:
     return [] if table is None else table.markdown()
 
 
-def turn_figure(trace_csv: Path, title: str, target: Path) -> Path | None:
-    """Fig. 10 b: the sixth joint's angle (the key's turn off the keyway) over the trial, and the axial force."""
+def turn_figure(trace_csv: Path, subject: str, target: Path) -> FigureFile | None:
+    """Fig. 10 b: the sixth joint's angle (the key's turn off the keyway) over the trial above the axial force, on
+    axes of their own."""
     trace = pd.read_csv(trace_csv)
     if "turn_rad" not in trace:
         return None
-    fig = Figure(figsize=(8, 3.5), layout="constrained")
-    ax = fig.subplots()
-    ax.plot(trace["t_s"], np.degrees(trace["turn_rad"]), lw=1.2, label="key's turn off the keyway (deg)")
-    ax.axhline(0.0, color="k", lw=0.6)
-    ax.set(xlabel="simulated time (s)", ylabel="turn (deg)", title=title)
-    handles = ax.get_legend_handles_labels()[0]
     force = [c for c in trace.columns if c.endswith("_fz_n")]
+    fig = new_figure(DOUBLE_COLUMN * 0.8, 3.2 if force else 2.2)
+    axes = fig.subplots(2 if force else 1, 1, sharex=True, squeeze=False)[:, 0]
+    turn_ax = axes[0]
+    turn_ax.plot(trace["t_s"], np.degrees(trace["turn_rad"]), color=COLOURS["blue"], lw=1.0)
+    turn_ax.axhline(0.0, color=COLOURS["black"], lw=0.5)
+    turn_ax.set(ylabel="turn off the keyway (°)")
     if force:
-        twin = ax.twinx()
-        twin.plot(trace["t_s"], trace[force[0]], color="C2", lw=0.7, label="F_z (N, right axis)")
-        twin.set_ylabel("F_z (N)")
-        handles += twin.get_legend_handles_labels()[0]
-    ax.legend(handles=handles, fontsize=7, loc="upper right")
-    fig.savefig(target, dpi=120)
-    return target
+        axes[1].plot(trace["t_s"], trace[force[0]], color=COLOURS["green"], lw=0.7)
+        axes[1].set(ylabel="axial force F_z (N)")
+    axes[-1].set_xlabel("simulated time (s)")
+    below = ", and below it the axial force at the wrist" if force else ""
+    caption = (
+        f"{subject}: the key's turn off the keyway (the sixth joint's angle) over the trial{below} "
+        "(paper 000, Fig. 10 b)."
+    )
+    return save_figure(fig, target, caption)
 
 
 class SquareStageSection(PaperSection):
@@ -152,15 +155,15 @@ class SquareStageSection(PaperSection):
         light = table_1(view)
         return ["", table_3(view), "", *([light] if light is not None else [])]
 
-    def figures(self, view: RunView, labels: list[str], folder: Path) -> list[Path]:
+    def figures(self, view: RunView, labels: list[str], folder: Path) -> list[FigureFile]:
         figures = []
         for label in square_labels(view) if self._reports(view) else []:
             for trial in sorted(view.group(label)["trial"]):
                 trace_csv = folder / "traces" / trace_name(int(trial), label)
                 if trace_csv.is_file():
                     _, _, outcome = trace_subject(view, trace_csv)
-                    title = f"{label}, trial {int(trial)} ({outcome}): the turn (Fig. 10 b)"
-                    figure = turn_figure(trace_csv, title, folder / f"fig10b-turn-{trace_csv.stem}.png")
+                    subject = f"{label}, trial {int(trial)} ({outcome})"
+                    figure = turn_figure(trace_csv, subject, folder / f"fig10b-turn-{trace_csv.stem}.png")
                     if figure is not None:
                         figures.append(figure)
         return figures

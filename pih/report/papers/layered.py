@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from pih.report.figure_file import FigureFile
 from pih.report.figures import trace_subject
 from pih.report.frames import ok_rows
 from pih.report.papers.layered_figures import paths_figure, rms_joints_figure
@@ -82,11 +83,11 @@ class LayeredSection(PaperSection):
                 lines += ["", *split]
         return ["", SUCCESS_DEFINITION, *lines] if lines else []
 
-    def figures(self, view: RunView, labels: list[str], folder: Path) -> list[Path]:
+    def figures(self, view: RunView, labels: list[str], folder: Path) -> list[FigureFile]:
         groups = [(label, view.group(label)) for label in labels]
         figures = []
-        title = f"{view.campaign.get('name', '')} ({', '.join(labels)})"
-        if (fig6 := rms_joints_figure(groups, title, folder / "fig6-rms-joints.png")) is not None:
+        subject = ", ".join(labels)
+        if (fig6 := rms_joints_figure(groups, subject, folder / "fig6-rms-joints.png")) is not None:
             figures.append(fig6)
         for label, group in groups:
             if (fig7 := self._paths_figure(view, label, group, folder)) is not None:
@@ -94,7 +95,7 @@ class LayeredSection(PaperSection):
         return figures
 
     @staticmethod
-    def _paths_figure(view: RunView, label: str, group: pd.DataFrame, folder: Path) -> Path | None:
+    def _paths_figure(view: RunView, label: str, group: pd.DataFrame, folder: Path) -> FigureFile | None:
         """Figure 7 for the arm's first traced trial whose trace has both paths."""
         for trial in sorted(int(t) for t in group["trial"]):
             trace_csv = folder / "traces" / trace_name(trial, label)
@@ -104,8 +105,8 @@ class LayeredSection(PaperSection):
             row = ok_rows(group[group["trial"] == trial])
             detected = row["detected_at_s"].iloc[0] if len(row) and "detected_at_s" in row else None
             detected = None if detected is None or pd.isna(detected) else float(detected)
-            title = f"{label}, trial {trial} ({outcome}): end-effector paths in the search plane"
+            subject = f"{label}, trial {trial} ({outcome})"
             target = folder / f"fig7-paths-{label_slug(label)}.png"
-            if (figure := paths_figure(trace_csv, title, target, detected)) is not None:
+            if (figure := paths_figure(trace_csv, subject, target, detected)) is not None:
                 return figure
         return None

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from pih.report.cells import num, pct
+from pih.report.cells import interval_text, num, pct
 from pih.report.frames import column, mean_success_time_s, ok_rows
 from pih.report.stats import wilson_interval
 from pih.report.table import Block, Table, markdown_lines
@@ -76,7 +76,7 @@ def rate_cell(group: pd.DataFrame, paper_rate: float | None) -> str:
         cell = "0 ok trials"
     else:
         low, high = wilson_interval(hits, n)
-        cell = f"{hits}/{n} = {pct(hits / n)} [{pct(low)}, {pct(high)}]"
+        cell = f"{hits}/{n} = {pct(hits / n)} {interval_text(low, high, n, pct)}"
     return cell + (f" (paper {pct(paper_rate)})" if paper_rate is not None else "")
 
 
@@ -206,7 +206,7 @@ def power_change_blocks(uni: tuple[str, pd.DataFrame], bi: tuple[str, pd.DataFra
 
     def cell(name: str) -> str:
         value, low, high = change[name]
-        return f"{signed_pct(value)} [{signed_pct(low)}, {signed_pct(high)}]"
+        return f"{signed_pct(value)} {interval_text(low, high, change['trials'], signed_pct)}"
 
     rows = [[f"total joint power, mean {bi_label} / mean {uni_label} − 1", cell("change"), signed_pct(paper["change"])]]
     rows += [[f"{arm} arm's part of the change", cell(f"{arm}_part"), signed_pct(paper[f"{arm}_part"])] for arm in ARMS]

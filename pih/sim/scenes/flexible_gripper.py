@@ -19,7 +19,7 @@ from pydantic import Field, PositiveFloat
 from pih.config import AsTuple, ScenarioSpec
 from pih.sim.physics import apply_options, set_contact
 from pih.sim.robots import carriage
-from pih.sim.scenes import BuiltScene, Scene, SceneFacts
+from pih.sim.scenes import BuiltScene, Scene, SceneFacts, View, hole_views
 from pih.sim.scenes.round_peg import RoundPegParams, add_plate, compile_scene, hole_polygon, polygon_facts
 from pih.sim.sensors import mount_sensors
 
@@ -63,6 +63,12 @@ class FlexibleGripper(Scene):
     def facts(cls, scenario: ScenarioSpec) -> SceneFacts:
         g = FlexibleGripperParams.model_validate(scenario.geometry)
         return polygon_facts(scenario, g, sensor_height_m=_heights(g)[2])
+
+    @classmethod
+    def views(cls, scenario: ScenarioSpec) -> dict[str, View]:
+        """60 mm around a point 10 mm over the hole: the peg's lower end over the whole ±4 mm of paper 001's starts,
+        tilted up to 5 degrees, and the plate around the hole; the rim 8 mm high."""
+        return hole_views(cls.facts(scenario), span_m=60 * MM, rim_span_m=8 * MM, above_m=10 * MM)
 
     def build(self, scenario: ScenarioSpec) -> BuiltScene:
         g = FlexibleGripperParams.model_validate(scenario.geometry)

@@ -21,7 +21,7 @@ from pih.sim.goal import FixedHole
 from pih.sim.lighting import BACKLIGHT_MATERIAL, LightCondition
 from pih.sim.physics import set_contact
 from pih.sim.robots import carriage
-from pih.sim.scenes import BuiltScene, Scene, SceneFacts
+from pih.sim.scenes import BuiltScene, Scene, SceneFacts, View, hole_views
 from pih.sim.scenes.rings import add_box_ring
 from pih.sim.scenes.round_peg import RoundPegParams, Slot, build_round_scene, hole_polygon, polygon_facts
 from pih.sim.sensors import mount_sensors
@@ -70,10 +70,20 @@ class KeyedPeg(Scene):
         g = KeyedPegParams.model_validate(scenario.geometry)
         return polygon_facts(scenario, g, sensor_height_m=g.peg_length_mm * MM)
 
+    @classmethod
+    def views(cls, scenario: ScenarioSpec) -> dict[str, View]:
+        return keyed_views(cls.facts(scenario))
+
     def build(self, scenario: ScenarioSpec) -> BuiltScene:
         g = KeyedPegParams.model_validate(scenario.geometry)
         return build_round_scene(scenario, g, slot=keyway_slot(scenario, g),
                                  add_to_peg=lambda spec, peg: add_key(peg, g, scenario))  # fmt: skip
+
+
+def keyed_views(facts: SceneFacts) -> dict[str, View]:
+    """As the round peg's (`round_peg.RoundPeg.views`), from between +x and +y: the keyway (+x) and the key (at
+    90 degrees in the circular stage, turned off +x in the square one) face the camera."""
+    return hole_views(facts, span_m=3.5 * facts.hole_radius_m, rim_span_m=10 * MM, azimuth_deg=225.0)
 
 
 def keyway_slot(scenario: ScenarioSpec, g: KeyedPegParams) -> Slot:
@@ -256,6 +266,11 @@ class KeyedPegSquare(Scene):
     @classmethod
     def light_conditions(cls, scenario: ScenarioSpec) -> set[str]:
         return set(KeyedPegSquareParams.model_validate(scenario.geometry).lighting)
+
+    @classmethod
+    def views(cls, scenario: ScenarioSpec) -> dict[str, View]:
+        """The circular stage's views (`keyed_views`); the model's end and bottom cameras may film it too."""
+        return keyed_views(cls.facts(scenario))
 
     def build(self, scenario: ScenarioSpec) -> BuiltScene:
         g = KeyedPegSquareParams.model_validate(scenario.geometry)

@@ -28,7 +28,7 @@ from pih.sim.goal import Goal
 from pih.sim.physics import apply_options, set_contact
 from pih.sim.robots import panda
 from pih.sim.robots.dual_arm import ASSIST, TASK, DualArmLayout, arm_prefix
-from pih.sim.scenes import BuiltScene, Scene, SceneFacts
+from pih.sim.scenes import BuiltScene, Scene, SceneFacts, View, hole_views
 from pih.sim.scenes.rings import add_box_ring, boxes_for_polygon_error, polygon_error
 from pih.sim.sensors import mount_sensors
 
@@ -322,6 +322,13 @@ class Layered(Scene):
     @classmethod
     def facts(cls, scenario: ScenarioSpec) -> SceneFacts:
         return layered_facts(scenario, LayeredParams.model_validate(scenario.geometry))
+
+    @classmethod
+    def views(cls, scenario: ScenarioSpec) -> dict[str, View]:
+        """Two bore diameters high around the coil's axis, from -y: the arms stand left and right of the peg, ring
+        and coil rather than in front of them; the rim 30 mm high."""
+        facts = cls.facts(scenario)
+        return hole_views(facts, span_m=4 * facts.hole_radius_m, rim_span_m=30 * MM, azimuth_deg=90.0)
 
     def build(self, scenario: ScenarioSpec) -> BuiltScene:
         return build_layered(scenario, LayeredParams.model_validate(scenario.geometry))

@@ -12,7 +12,7 @@ from pydantic import Field, PositiveFloat, ValidationInfo, field_validator
 from pih.config import PhysicsSpec, ScenarioSpec, Strict
 from pih.sim.physics import apply_options, set_contact
 from pih.sim.robots import carriage
-from pih.sim.scenes import BuiltScene, Scene, SceneFacts
+from pih.sim.scenes import BuiltScene, Scene, SceneFacts, View, hole_views
 from pih.sim.scenes.rings import add_box_ring, boxes_for_polygon_error, polygon_error
 from pih.sim.sensors import mount_sensors
 
@@ -213,6 +213,13 @@ class RoundPeg(Scene):
     def facts(cls, scenario: ScenarioSpec) -> SceneFacts:
         g = RoundPegParams.model_validate(scenario.geometry)
         return polygon_facts(scenario, g, sensor_height_m=g.peg_length_mm * MM)
+
+    @classmethod
+    def views(cls, scenario: ScenarioSpec) -> dict[str, View]:
+        """1.75 hole diameters high around the hole (the plate's ring and the peg's lower end); the rim 10 mm high:
+        the sub-millimetre offsets and the drop into the hole."""
+        facts = cls.facts(scenario)
+        return hole_views(facts, span_m=3.5 * facts.hole_radius_m, rim_span_m=10 * MM)
 
     def build(self, scenario: ScenarioSpec) -> BuiltScene:
         return build_round_scene(scenario, RoundPegParams.model_validate(scenario.geometry))

@@ -58,7 +58,9 @@ def test_table_ii_rows_count_the_papers_criterion_with_the_ground_truth_beside()
 
 def test_report_section_prints_the_paper_beside_and_keeps_unmatched_reference_rows() -> None:
     text = "\n".join(CaRSection().markdown(RunView(MANIFEST, ROWS), ["CaR"]))
-    assert "| within 2 mm | 2 | 100.0 % [" in text and "| 100.0 % | 100.0 % [" in text and "| 4.00 | 7.89 |" in text
+    few = "(n = 2: too few for an interval)"  # two trials: the rate, and no interval
+    assert f"| within 2 mm | 2 | 100.0 % {few} |" in text and f"| 100.0 % | 100.0 % {few} |" in text
+    assert "| 4.00 | 7.89 |" in text
     assert "| made up (paper only) |" in text
     assert "1 invalid or error trial(s) are left out of every rate." in text
 
@@ -99,7 +101,7 @@ def test_an_arms_own_reported_rate_goes_on_the_all_row_when_the_table_has_none()
     manifest = {"campaign": {"reference": {"strategies": {"CaR": {"success_rate": 0.82}}}},
                 "arms": MANIFEST["arms"]}  # fmt: skip
     text = "\n".join(CaRSection().markdown(RunView(manifest, ROWS), ["CaR"]))
-    assert "| all | 5 | 60.0 % [" in text and "| 82.0 % |" in text
+    assert "| all | 5 | 60.0 % (n = 5: too few for an interval) |" in text and "| 82.0 % |" in text
 
 
 def test_rows_without_a_release_record_ask_for_a_rerun_instead_of_a_table_of_zeros() -> None:

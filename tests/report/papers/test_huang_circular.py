@@ -57,10 +57,14 @@ def test_spiral_section_tabulates_time_against_pv_and_draws_the_sweep(tmp_path: 
     fast = next(line for line in lines if line.startswith("| spiral [fast]"))
     cells = [c.strip() for c in fast.strip("|").split("|")]
     assert cells[1:5] == ["0.08", "2", "0.16", "2"]
-    assert cells[6].startswith("2.50 [") and cells[7] == f"{math.pi * 0.09 / 0.16:.2f}" and cells[8] == "228.10"
+    assert (
+        cells[6] == "2.50 (n = 2: too few for an interval)"
+        and cells[7] == f"{math.pi * 0.09 / 0.16:.2f}"
+        and cells[8] == "228.10"
+    )
     assert any("implies p·v = π·(R²/2)/T = 0.00248 mm²/s" in line for line in lines)
     figures = SpiralSection().figures(view, labels, tmp_path)
-    assert [f.name for f in figures] == ["spiral-time-vs-pv.png"] and figures[0].stat().st_size > 10_000
+    assert [f.name for f in figures] == ["spiral-time-vs-pv.png"] and figures[0].png.stat().st_size > 10_000
 
 
 def test_classifications_split_into_radial_and_angular_parts() -> None:
@@ -89,7 +93,12 @@ def test_position_vector_section_reads_the_zero_error_of_each_arm(tmp_path: Path
     lines = PositionVectorSection().markdown(view, labels)
     slow = [c.strip() for c in next(line for line in lines if line.startswith("| pv [slow]")).strip("|").split("|")]
     assert slow[1] == "0.0682, 0.0076" and slow[2] == "0.5" and slow[3] == "2"
-    assert slow[4].startswith("50.0 % [") and slow[5] == "90.0 %" and slow[6] == "50.0 %" and slow[7] == "100.0 %"
+    assert (
+        slow[4] == "50.0 % (n = 1: too few for an interval)"
+        and slow[5] == "90.0 %"
+        and slow[6] == "50.0 %"
+        and slow[7] == "100.0 %"
+    )
     figures = PositionVectorSection().figures(view, labels, tmp_path)
     assert [f.name for f in figures] == ["accuracy-vs-zero-error.png"]
 
@@ -102,4 +111,4 @@ def test_cv_surface_figure_marks_each_search_and_the_papers(tmp_path: Path) -> N
         surface, optima={"ga": (50.0, 20.0, 0.88), "pso": (40.0, 30.0, 0.88), "grid": (100.0, 10.0, 0.88)},
         paper={"grid": (97.62, 99.36)}, grid=([1.0, 10.0], [1.0, 10.0]), folds=5, target=tmp_path / "s.png",
     )  # fmt: skip
-    assert target.stat().st_size > 10_000
+    assert target.png.stat().st_size > 10_000 and "each search's optimum" in target.caption

@@ -109,9 +109,10 @@ def write_trace(path: Path, start: tuple[float, float]) -> None:
 
 def test_table_i_prints_rate_time_and_power_beside_the_paper() -> None:
     text = "\n".join(LayeredSection().markdown(p_view(), ["uni", "bi"]))
-    assert "| uni | uni | 5/5 = 100.0 % [" in text and "] (paper 100.0 %) | 12.00 (paper 10.97) |" in text
+    few = "(n = 5: too few for an interval)"
+    assert f"| uni | uni | 5/5 = 100.0 % {few} (paper 100.0 %) | 12.00 (paper 10.97) |" in text
     assert "| 1.10 (paper 1.13) | 0.10 (paper 0.12) | 1.20 (paper 1.25) |" in text
-    assert "| bi | bi | 4/5 = 80.0 % [" in text and "| 12.00 (paper 11.64) | – | 0.40 (paper 0.48) |" in text
+    assert f"| bi | bi | 4/5 = 80.0 % {few}" in text and "| 12.00 (paper 11.64) | – | 0.40 (paper 0.48) |" in text
     assert "0.70 (paper 0.79)" in text  # bi's power is over all 5 ok trials, the failure too
     assert "Left out of every rate and mean (not status ok): bi: 1 error." in text
     assert "Σ_i |τ_i·q̇_i|" in text
@@ -119,7 +120,9 @@ def test_table_i_prints_rate_time_and_power_beside_the_paper() -> None:
 
 def test_rate_cell_counts_status_ok_rows_only() -> None:
     group = pd.DataFrame({"status": ["ok", "ok", "invalid"], "success": [True, False, False]})
-    assert rate_cell(group, 0.92).startswith("1/2 = 50.0 % [") and rate_cell(group, 0.92).endswith("(paper 92.0 %)")
+    assert rate_cell(group, 0.92) == "1/2 = 50.0 % (n = 2: too few for an interval) (paper 92.0 %)"
+    many = pd.DataFrame({"status": ["ok"] * 12, "success": [True] * 9 + [False] * 3})
+    assert rate_cell(many, None) == "9/12 = 75.0 % [46.8 %, 91.1 %]"  # Wilson's 95 % interval from 10 trials on
 
 
 def test_relative_change_is_the_ratio_of_means_with_a_seeded_interval() -> None:
@@ -137,7 +140,9 @@ def test_relative_change_is_the_ratio_of_means_with_a_seeded_interval() -> None:
     assert task + assist == pytest.approx(value)
     assert change["assist_own"][0] == pytest.approx(2.0)
     text = "\n".join(LayeredSection().markdown(view, ["uni", "bi"]))
-    assert f"| total joint power, mean bi / mean uni − 1 | {100 * value:+.1f} % [" in text
+    assert (
+        f"| total joint power, mean bi / mean uni − 1 | {100 * value:+.1f} % (n = 5: too few for an interval)" in text
+    )
     assert "| -36.8 % |" in text and "| task arm's part of the change |" in text and "| -52.0 % |" in text
     assert "10,000 resamples" in text and "Over the 5 trials" in text
 
@@ -164,10 +169,11 @@ def test_table_ii_groups_failures() -> None:
     assert failure_counts(view.group("sync"), None)["other"] == 2  # no radius: a detection cannot be judged
     text = "\n".join(LayeredSection().markdown(view, ["sync", "async"]))
     assert (
-        "| sync | sync | 2/5 = 40.0 % [" in text and "(paper 92.0 %) | 5.00 | 1 | 1 | 0 | 1 | 0 | 0 | 1 | 0 |" in text
+        "| sync | sync | 2/5 = 40.0 % (n = 5: too few for an interval)" in text
+        and "(paper 92.0 %) | 5.00 | 1 | 1 | 0 | 1 | 0 | 0 | 1 | 0 |" in text
     )
     assert (
-        "| async | async | 5/5 = 100.0 % [" in text
+        "| async | async | 5/5 = 100.0 % (n = 5: too few for an interval)" in text
         and "(paper 100.0 %) | 5.00 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 0 |" in text
     )
     assert "### Table I (" not in text and "sync 0.03 mm" in text
@@ -196,7 +202,7 @@ def test_figures_are_written(tmp_path: Path) -> None:
     write_trace(tmp_path / "traces" / trace_name(2, "bi"), (0.4, 0.1))
     figures = LayeredSection().figures(view, ["uni", "bi"], tmp_path)
     assert [f.name for f in figures] == ["fig6-rms-joints.png", "fig7-paths-uni.png", "fig7-paths-bi.png"]
-    assert all(f.is_file() and f.stat().st_size > 1000 for f in figures)
+    assert all(f.png.is_file() and f.png.stat().st_size > 1000 and f.caption for f in figures)
     write_trace(tmp_path / "d" / "traces" / trace_name(0, "sync"), (0.0, 0.0))  # its row has a detection at 2 s
     d_figures = LayeredSection().figures(d_view(), ["sync", "async"], tmp_path / "d")
     assert [f.name for f in d_figures] == ["fig6-rms-joints.png", "fig7-paths-sync.png"]
@@ -212,5 +218,5 @@ def test_whole_report_pipeline(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) 
     monkeypatch.setattr(build, "sections_for", lambda view: [(LayeredSection(), ["uni", "bi"])])
     report = build.build_report(run_dir)
     assert "### Table I (paper 002)" in report.markdown and "### Relative change" in report.markdown
-    assert "![fig6-rms-joints](fig6-rms-joints.png)" in report.markdown
+    assert "(fig6-rms-joints.png)" in report.markdown and "RMS joint torque and velocity per joint" in report.markdown
     assert (run_dir.path / "fig7-paths-bi.png").is_file() and (run_dir.path / "report.md").is_file()
