@@ -183,6 +183,7 @@ def test_video_false_or_absent_keeps_the_campaign_hash(write_campaign) -> None:
     data = yaml.safe_load((REPO / "campaigns" / "quickstart.yaml").read_text())
     off = load_campaign(write_campaign({**data, "video": False}, "off.yaml"))
     assert off.content_hash() == quickstart.content_hash()
+    pytest.importorskip("imageio_ffmpeg")  # a campaign that films needs the encoder to load (as pih validate says)
     on = load_campaign(write_campaign({**data, "trace_trials": [0], "video": True}, "on.yaml"))
     traced = load_campaign(write_campaign({**data, "trace_trials": [0]}, "traced.yaml"))
     assert on.content_hash() != traced.content_hash() and on.video_spec() == VideoSpec()

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -97,6 +98,15 @@ def success_distribution_figure(label: str, group: pd.DataFrame, target: Path) -
     return save_figure(fig, target, caption)
 
 
+def _top_view(fig: Any, ax: Any) -> None:
+    """A view from above, the hole axis marked +, in millimetres at equal scale, its legend to the right."""
+    ax.plot(0, 0, ls="none", marker="+", color=COLOURS["black"], ms=7)
+    ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
+    ax.margins(0.05)
+    ax.xaxis.set_major_locator(MaxNLocator(nbins=5))  # an equal-aspect panel may be narrow: labels must not touch
+    fig.legend(loc="outside right upper")
+
+
 def turning_path_figure(trace_csv: Path, hole_radius_mm: float | None, subject: str,
                         target: Path) -> FigureFile | None:  # fmt: skip
     """Figure 9: the peg-centre path while the palm turns counterclockwise and clockwise, hole edge drawn."""
@@ -115,11 +125,7 @@ def turning_path_figure(trace_csv: Path, hole_radius_mm: float | None, subject: 
         angle = np.linspace(0, 2 * math.pi, 200)
         ax.plot(hole_radius_mm * np.cos(angle), hole_radius_mm * np.sin(angle), color=COLOURS["black"], lw=0.8,
                 label="hole edge")  # fmt: skip
-    ax.plot(0, 0, ls="none", marker="+", color=COLOURS["black"], ms=7)
-    ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
-    ax.margins(0.05)
-    ax.xaxis.set_major_locator(MaxNLocator(nbins=5))  # an equal-aspect panel may be narrow: labels must not touch
-    fig.legend(loc="outside right upper")
+    _top_view(fig, ax)
     caption = (
         f"{subject}: the peg centre's path in the plane while the palm turns counterclockwise (broad line) and "
         "clockwise (narrow), from the trial's trace; + is the hole axis (paper 001, Fig. 9)."
@@ -159,11 +165,7 @@ def contact_moves_figure(subject: str, attempts: list[dict], trace_csv: Path | N
                       f"{attempt.get('rim_landed')} ({outcome})")  # fmt: skip
         if attempt.get("lowest_rim_xy_mm") is not None:
             ax.plot(*attempt["lowest_rim_xy_mm"], marker="v", ms=5, color=colour, ls="none")
-    ax.plot(0, 0, ls="none", marker="+", color=COLOURS["black"], ms=7)
-    ax.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
-    ax.margins(0.05)
-    ax.xaxis.set_major_locator(MaxNLocator(nbins=5))  # an equal-aspect panel may be narrow: labels must not touch
-    fig.legend(loc="outside right upper")
+    _top_view(fig, ax)
     caption = (
         f"{subject}: top view of the start of each attempt that pressed and turned. Dashed circles are the peg's end "
         "face at the start, stars the contact, triangles the lowest rim point, all in the attempt's colour; the "
