@@ -37,7 +37,7 @@ pytestmark = [pytest.mark.slow, pytest.mark.examples]
 README = (REPO / "README.md").read_text()
 PLACEHOLDER = re.compile(r"results/(\w+)/\d{8}-\d{6}-[0-9a-f]{8}")
 HELPS = [[], ["run"], ["run", "campaign"], ["run", "trial"], ["report"], ["compare"], ["validate"], ["list"],
-         ["train"], ["bench"], ["schema"]]  # fmt: skip
+         ["train"], ["bench"], ["schema"], ["reproduce"]]  # fmt: skip
 
 
 def help_examples(command: list[str]) -> list[str]:
@@ -149,6 +149,13 @@ def test_the_readme_video_example_films_the_quickstart_trial_it_names(project: P
     for line in [line.strip() for line in block.splitlines() if line.strip()]:
         pih(line, runs)
     assert (project / "trial0.mp4").stat().st_size > 10_000
+
+
+def test_the_readme_reproduce_example_runs(project: Path) -> None:
+    block = next(b for b in readme_blocks("bash") if b.startswith("pih reproduce"))
+    for line in [line.strip() for line in block.splitlines() if line.strip()]:
+        said = pih(line, {})
+        assert "layered_p_phase: would run 50 trial rows" in said  # the dry run: what it would do, nothing run
 
 
 def test_the_readme_campaign_and_scenario_files_validate(project: Path) -> None:

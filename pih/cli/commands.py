@@ -8,11 +8,11 @@ import typer
 import typer.core
 
 import pih
-from pih.cli import bench, check, compare, listing, report, run, schema, train, validate
+from pih.cli import bench, check, compare, listing, report, reproduce, run, schema, train, validate
 from pih.cli.common import ClickStyleCommand
 
 # `pih --help` lists the commands in the order a user meets them: run, look at, check, then the tools around.
-WORKFLOW = ("run", "report", "check", "compare", "validate", "list", "train", "bench", "schema")
+WORKFLOW = ("run", "reproduce", "report", "check", "compare", "validate", "list", "train", "bench", "schema")
 
 
 class WorkflowGroup(typer.core.TyperGroup):
@@ -51,6 +51,9 @@ def _options(
 
 
 app.add_typer(run.app, name="run", short_help="Run a campaign, or replay one trial of a run directory.")
+app.command(
+    "reproduce", short_help="Reproduce a paper: train, run its campaigns, compare each headline.", cls=ClickStyleCommand
+)(reproduce.reproduce)
 app.command(
     "report", short_help="Rebuild summary.csv, report.md and figures of a run directory.", cls=ClickStyleCommand
 )(report.report)

@@ -57,9 +57,8 @@ class Project:
             raise InputError(f"names a place outside the models folder {folder} (got {value!r})")
         return path
 
-    def training_command(self, model_path: Path) -> str:
-        """How to make `model_path`: the `pih train` command of the training set-up whose `out` is its folder."""
-        models_option = "" if self.models == self.root / "models" else f" --models {self.models}"
+    def training_config(self, model_path: Path) -> Path | None:
+        """The training set-up (configs/training/*.yaml) whose `out` folder holds `model_path`, if one does."""
         for config in sorted((self.configs / "training").glob("*.yaml")):
             try:
                 out = (yaml.safe_load(config.read_text()) or {}).get("out")
@@ -67,7 +66,14 @@ class Project:
             except (yaml.YAMLError, OSError, AttributeError, InputError):  # InputError: an `out` outside models
                 continue
             if folder == model_path.parent.resolve():
-                return f"train it with: pih train {_shown(config)}{models_option}"
+                return config
+        return None
+
+    def training_command(self, model_path: Path) -> str:
+        """How to make `model_path`: the `pih train` command of the training set-up whose `out` is its folder."""
+        models_option = "" if self.models == self.root / "models" else f" --models {self.models}"
+        if (config := self.training_config(model_path)) is not None:
+            return f"train it with: pih train {_shown(config)}{models_option}"
         return f"train it with `pih train <training config>{models_option}` (see {_shown(self.configs / 'training')})"
 
 

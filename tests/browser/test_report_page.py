@@ -125,9 +125,17 @@ def open_page(driver: webdriver.Chrome, run: Path) -> None:
     """Load the run's report.html and wait until plotly has drawn every plot on it; the logs emptied before."""
     driver.get_log("browser")
     driver.get_log("performance")
-    driver.get((run / REPORT_HTML).as_uri())
+    url = (run / REPORT_HTML).as_uri()
+    driver.get(url)
+    # the 5 MB page is parsed after `get` returns on some runs: wait for this page, whole, before counting
+    WebDriverWait(driver, 60).until(
+        lambda d: (
+            d.current_url == url
+            and d.execute_script("return document.readyState") == "complete"
+            and d.execute_script("return document.querySelectorAll('div.plotly-graph-div').length") > 0
+        )
+    )
     wanted = len(driver.find_elements(By.CSS_SELECTOR, "div.plotly-graph-div"))
-    assert wanted >= 1
     WebDriverWait(driver, 30).until(
         lambda d: d.execute_script("return document.querySelectorAll('.js-plotly-plot .main-svg').length") >= wanted
     )

@@ -1,0 +1,127 @@
+"""A paper's report over the run directories of its campaigns (`pih reproduce`): first every headline comparison,
+the paper's value beside pih's with its 95 % interval and a computed verdict, then each campaign's run linked.
+
+The verdict is computed, never written by hand: a figure *holds* where the paper's value lies inside pih's 95 %
+interval (Wilson's for a rate, Student's t for a mean time), and *differs* (pih higher or lower) where it lies
+outside; over fewer than MIN_TRIALS_FOR_INTERVAL trials there is no verdict. Rates count by each arm's headline
+criterion (the paper's own where its strategy declares one, else ground truth), times over the trials that
+succeeded by it: the paper reported both that way.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from pih.report.cells import MIN_TRIALS_FOR_INTERVAL, interval_text, num, pct
+from pih.report.stats import mean_interval, wilson_interval
+from pih.report.summary import criterion_hits
+from pih.report.table import Table, markdown_text
+from pih.report.view import RunView
+
+HOLDS, HIGHER, LOWER, TOO_FEW = "holds", "differs: pih higher", "differs: pih lower", "too few trials for a verdict"
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """One headline figure of one arm: the paper's value, pih's with its interval, over `n` trials."""
+
+    campaign: str
+    arm: str
+    measure: str  # "success rate (released within three attempts)", "mean time s"
+    paper: float
+    value: float
+    low: float
+    high: float
+    n: int
+
+    @property
+    def verdict(self) -> str:
+        return verdict(self.paper, self.low, self.high, self.n)
+
+
+def verdict(paper: float, low: float, high: float, n: int) -> str:
+    """Whether the paper's value lies in pih's 95 % interval [low, high] of `n` trials (see the module)."""
+    if n < MIN_TRIALS_FOR_INTERVAL or math.isnan(low) or math.isnan(high):
+        return TOO_FEW
+    if paper < low:
+        return HIGHER
+    if paper > high:
+        return LOWER
+    return HOLDS
+
+
+def comparisons(campaign: str, view: RunView) -> list[Comparison]:
+    """Every arm's headline figures that the campaign's reference gives a paper value for."""
+    reference = view.reference.get("strategies", {})
+    found = []
+    for label in view.labels():
+        arm = view.arm(label)
+        paper = reference.get(label) or reference.get(arm.base_label) or {}
+        group = view.group(label)
+        n = len(group)
+        if not arm.inserts or not n:
+            continue
+        criterion = arm.criterion
+        if criterion:
+            values = group.get(criterion["field"], pd.Series([None] * n, index=group.index))
+            won = np.array([_truthy(v) for v in values], dtype=bool)
+            hits, name = criterion_hits(group, criterion["field"]), criterion["name"]
+        else:
+            won = group["success"].astype(bool).to_numpy()
+            hits, name = int(won.sum()), "ground truth"
+        if (rate := paper.get("success_rate")) is not None:
+            low, high = wilson_interval(hits, n)
+            found.append(Comparison(campaign, label, f"success rate ({name})", float(rate), hits / n, low, high, n))
+        if (time := paper.get("mean_time_s")) is not None:
+            times = group.loc[won, "time_s"].to_numpy(dtype=float)
+            low, high = mean_interval(times) if len(times) else (math.nan, math.nan)
+            mean = float(times.mean()) if len(times) else math.nan
+            found.append(Comparison(campaign, label, f"mean time s (successes, {name})", float(time), mean, low,
+                                    high, len(times)))  # fmt: skip
+    return found
+
+
+def _truthy(value: Any) -> bool:
+    return value is not None and not (isinstance(value, float) and math.isnan(value)) and bool(value)
+
+
+def comparison_table(found: list[Comparison]) -> Table:
+    header = ["campaign", "arm", "measure", "paper", "pih (95 % CI)", "trials", "verdict"]
+    rows = []
+    for c in found:
+        rate = c.measure.startswith("success rate")
+        form = pct if rate else num
+        rows.append([c.campaign, c.arm, c.measure, form(c.paper),
+                     f"{form(c.value)} {interval_text(c.low, c.high, c.n, form)}", str(c.n), c.verdict])  # fmt: skip
+    counts = {v: sum(c.verdict == v for c in found) for v in (HOLDS, HIGHER, LOWER, TOO_FEW)}
+    notes = [
+        "A figure holds where the paper's value lies inside pih's 95 % interval (Wilson's for a rate, Student's t "
+        "for a mean time), and differs where it lies outside. Rates count by each arm's headline criterion (the "
+        "paper's own where it gives one, else ground truth); times are those of the trials that succeeded by it.",
+        "Of " + f"{len(found)} comparisons: " + ", ".join(f"{n} {v}" for v, n in counts.items() if n) + ".",
+    ]
+    return Table("headline-comparisons", header, rows, title="Headline comparisons", level=2, notes=notes)
+
+
+def paper_report(title: str, paper: str, runs: list[tuple[str, Path, RunView]], out: Path,
+                 trials: int | None) -> str:  # fmt: skip
+    """report.md of a paper's reproduction: its headline comparisons, then each campaign's run, linked."""
+    found = [c for name, _, view in runs for c in comparisons(name, view)]
+    size = (f"- **Not the paper's size:** every campaign ran {trials} trials (`--trials {trials}`); the verdicts "
+            "are of that many.") if trials else "- every campaign at the size its file gives (the paper's)"  # fmt: skip
+    lines: list[Any] = [f"# Paper {paper}: {title}", "", size, ""]
+    lines += [comparison_table(found) if found else "No campaign of this paper gives a paper figure to compare.", ""]
+    lines += ["## Campaigns", ""]
+    for name, path, view in runs:
+        relative = Path(os.path.relpath(path, out.parent))
+        status = view.manifest.get("status", "?")
+        lines.append(f"- `{name}`: {len(view.frame)} rows, run {status}: [report.md]({relative / 'report.md'}), "
+                     f"[report.html]({relative / 'report.html'})")  # fmt: skip
+    return markdown_text(lines)

@@ -1,0 +1,117 @@
+"""`pih reproduce`: a paper's campaigns from its data file, models trained where missing, one report whose
+verdicts are computed from the runs; resumable; the shipped papers name campaigns that exist."""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+from pathlib import Path
+
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from pih.cli import app
+from pih.config.paper import load_papers
+from pih.report.paper_report import HIGHER, HOLDS, LOWER, TOO_FEW, verdict
+from pih.report.stats import mean_interval, wilson_interval
+from tests.conftest import REPO, small_campaign
+
+
+def test_the_verdict_is_the_papers_value_against_pihs_interval() -> None:
+    assert verdict(0.8, 0.7, 0.9, 30) == HOLDS
+    assert verdict(0.95, 0.7, 0.9, 30) == LOWER  # the paper is above pih's interval: pih is lower
+    assert verdict(0.5, 0.7, 0.9, 30) == HIGHER
+    assert verdict(0.8, 0.7, 0.9, 5) == TOO_FEW and verdict(0.8, math.nan, math.nan, 30) == TOO_FEW
+
+
+def test_every_shipped_paper_names_campaigns_that_exist() -> None:
+    papers = load_papers(["all"], configs=REPO / "configs")
+    assert [p.paper for p, _ in papers] == ["000", "001", "002"]
+    for paper, _ in papers:
+        for name in paper.campaigns:
+            assert (REPO / "campaigns" / f"{name}.yaml").is_file(), f"{paper.paper}: {name}"
+    named = {name for paper, _ in papers for name in paper.campaigns}
+    shipped = {p.stem for p in (REPO / "campaigns").glob("*.yaml")} - {"quickstart"}
+    assert named == shipped  # every paper campaign belongs to a paper, and quickstart to none
+
+
+def test_an_unknown_paper_is_exit_2_naming_the_known_ones() -> None:
+    result = CliRunner().invoke(app, ["reproduce", "007", "--dry-run"])
+    assert (
+        result.exit_code == 2 and "paper 007: not one of this project's papers (000, 001, 002, or all)" in result.output
+    )
+
+
+@pytest.fixture
+def project(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """A project with one paper of two small campaigns: 20 spiral trials (at the 10 trials a verdict needs) whose
+    reference the run can hold or not, and the regression classifier's campaign, whose model is not trained."""
+    root = tmp_path / "project"
+    shutil.copytree(REPO / "configs", root / "configs")
+    (root / "campaigns").mkdir()
+    (root / "models").mkdir()
+    small = small_campaign(trials=10, name="small_spiral")
+    small["reference"]["strategies"]["Archimedes spiral"] = {"success_rate": 1.0, "mean_time_s": 228.1}
+    (root / "campaigns" / "small_spiral.yaml").write_text(yaml.safe_dump(small, sort_keys=False))
+    keyed = yaml.safe_load((REPO / "campaigns" / "regression" / "regression_keyed.yaml").read_text())
+    keyed.pop("expect", None)
+    (root / "campaigns" / "small_keyed.yaml").write_text(yaml.safe_dump({**keyed, "name": "small_keyed"}))
+    for old in (root / "configs" / "papers").glob("*.yaml"):
+        old.unlink()
+    (root / "configs" / "papers" / "t1.yaml").write_text(
+        yaml.safe_dump({"paper": "t1", "title": "a test paper", "campaigns": ["small_spiral", "small_keyed"]})
+    )
+    monkeypatch.chdir(root)
+    monkeypatch.setenv("PIH_CONFIGS", str(root / "configs"))
+    monkeypatch.delenv("PIH_MODELS", raising=False)
+    return root
+
+
+@pytest.mark.slow  # trains the regression classifier (about 15 s) and runs 14 trials
+def test_a_paper_trains_what_is_missing_runs_its_campaigns_and_reports_computed_verdicts(project: Path) -> None:
+    plan = CliRunner().invoke(app, ["reproduce", "t1", "--dry-run", "--out", "out"])
+    assert plan.exit_code == 0, plan.output
+    assert "would train" in plan.output and "regression.yaml" in plan.output
+    assert "small_spiral: would run 10 trial rows into out/t1/small_spiral" in plan.output
+    assert not (project / "out").exists()  # a dry run writes nothing
+
+    ran = CliRunner().invoke(app, ["reproduce", "t1", "--out", "out", "--trials", "2", "--jobs", "2"])
+    assert ran.exit_code == 0, ran.output
+    report = project / "out" / "t1" / "report.md"
+    assert ran.stdout.strip().splitlines()[-1] == str(Path("out") / "t1" / "report.md")
+    assert (project / "models" / "regression" / "ga_svm.skops").is_file()  # trained, as `pih train` would
+    text = report.read_text()
+    assert "Not the paper's size:** every campaign ran 2 trials" in text
+    lines = (project / "out/t1/small_spiral/trials.jsonl").read_text().splitlines()
+    rows = {json.loads(line)["trial"] for line in lines}
+    assert rows == {0, 1}
+    assert "| small_spiral | Archimedes spiral | success rate (ground truth) | 100.0 % |" in text
+    assert TOO_FEW in text  # 2 trials: no verdict
+    assert "[report.html](small_spiral/report.html)" in text
+
+    again = CliRunner().invoke(app, ["reproduce", "t1", "--out", "out", "--trials", "2"])
+    assert again.exit_code == 2 and "finish them with --resume" in again.output
+    resumed = CliRunner().invoke(app, ["reproduce", "t1", "--out", "out", "--trials", "2", "--resume"])
+    assert resumed.exit_code == 0, resumed.output  # everything done: nothing runs, nothing is retrained
+    assert "training" not in resumed.output
+
+
+@pytest.mark.slow  # 10 spiral trials
+def test_at_full_size_the_verdict_holds_or_differs_by_the_interval(project: Path) -> None:
+    paper = project / "configs" / "papers" / "t1.yaml"
+    paper.write_text(yaml.safe_dump({"paper": "t1", "title": "a test paper", "campaigns": ["small_spiral"]}))
+    ran = CliRunner().invoke(app, ["reproduce", "t1", "--out", "out"])
+    assert ran.exit_code == 0, ran.output
+    text = (project / "out" / "t1" / "report.md").read_text()
+    rows = [json.loads(line) for line in (project / "out/t1/small_spiral/trials.jsonl").read_text().splitlines()]
+    successes = sum(r["success"] for r in rows)
+    times = [r["time_s"] for r in rows if r["success"]]
+    rate_line = next(line for line in text.splitlines() if "success rate (ground truth)" in line)
+    assert f"| 100.0 % | {10 * successes:.1f} % [" in rate_line  # 10 trials: an interval, and a verdict
+    assert rate_line.rstrip(" |").endswith(verdict(1.0, *wilson_interval(successes, 10), 10))
+    time_line = next(line for line in text.splitlines() if "mean time s" in line)
+    assert time_line.rstrip(" |").endswith(verdict(228.1, *mean_interval(times), len(times)))
+    if len(times) >= 10:
+        assert time_line.rstrip(" |").endswith(LOWER)  # a few seconds, far below the 228.1 s the file says
