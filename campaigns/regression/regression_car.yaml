@@ -21,15 +21,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_car
-    date: '2026-12-21T16:28:51+00:00'
+    date: '2026-12-21T18:29:13+00:00'
     trials: 20
     seed: 104
     campaign_hash: c122951159eda82aa204f3753aaeef8c51788b51fad32d4c3950ed48593af22d
-    code: {version: 0.1.0, commit: 0c14cfa51ee4bf23797bce1a949282ac70b0b5c8, dirty: false, source_sha256: 780bcc0460e3e5743a79a67e5dd882a674b5e7c005d398e447eef4f04721a5d6}
+    code: {version: 0.1.0, commit: 3f5897305387762dd9e68d8c06b8c186a582d72c, dirty: false, source_sha256: e1af8d34c957d011ff592d9e6e4443df83fc0efe01ce8eee069a2a417283dafd}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_car.reference.jsonl
-    rows_sha256: dca456d23a328813894ae2ca905ea34ad0c53ca396fadfdf561f0f2e35572202
+    rows_sha256: 674911d33058571bb9983611cbe38cc465231219cce566fd2b0b060c2696a9f5
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

@@ -25,15 +25,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_layered
-    date: '2026-12-21T16:43:38+00:00'
+    date: '2026-12-21T18:29:48+00:00'
     trials: 8
     seed: 105
     campaign_hash: 0ec606b7988e7f622acb5234c460f0c7ccf0a71e35346a5c1f55cf5e306bcdd1
-    code: {version: 0.1.0, commit: 0c14cfa51ee4bf23797bce1a949282ac70b0b5c8, dirty: true, source_sha256: 780bcc0460e3e5743a79a67e5dd882a674b5e7c005d398e447eef4f04721a5d6}
+    code: {version: 0.1.0, commit: 3f5897305387762dd9e68d8c06b8c186a582d72c, dirty: true, source_sha256: e1af8d34c957d011ff592d9e6e4443df83fc0efe01ce8eee069a2a417283dafd}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_layered.reference.jsonl
-    rows_sha256: ae5a4029efd0c99d2657d6e5c1a8c4916455192b844b4e59145cad9ef276f902
+    rows_sha256: 570ba9190653f5dedf075bac711ceb69d132374c238510ccb63545fa8df0d30a
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

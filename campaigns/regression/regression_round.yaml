@@ -20,15 +20,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_round
-    date: '2026-12-21T16:44:01+00:00'
+    date: '2026-12-21T18:30:11+00:00'
     trials: 30
     seed: 101
     campaign_hash: e695c7fda4d019b4dd22e77e5553e7759b4cd565d1b125257e9cbf09e2fda7ac
-    code: {version: 0.1.0, commit: 0c14cfa51ee4bf23797bce1a949282ac70b0b5c8, dirty: true, source_sha256: 780bcc0460e3e5743a79a67e5dd882a674b5e7c005d398e447eef4f04721a5d6}
+    code: {version: 0.1.0, commit: 3f5897305387762dd9e68d8c06b8c186a582d72c, dirty: true, source_sha256: e1af8d34c957d011ff592d9e6e4443df83fc0efe01ce8eee069a2a417283dafd}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_round.reference.jsonl
-    rows_sha256: afa954ef26e4200de8567d232c6255c6880a80b8f158692e79a6e1db41295b8c
+    rows_sha256: b4f8c1d7fbec95d4766031d2bcb50aa7c8e1700af5282d9ded4bacf8ad2203c3
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

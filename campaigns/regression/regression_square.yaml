@@ -19,15 +19,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_square
-    date: '2026-12-21T16:44:23+00:00'
+    date: '2026-12-21T18:30:39+00:00'
     trials: 6
     seed: 103
     campaign_hash: 496ce7df320d9f103fb9999541603a2719806733facfbf44998d3420371e75f8
-    code: {version: 0.1.0, commit: 0c14cfa51ee4bf23797bce1a949282ac70b0b5c8, dirty: true, source_sha256: 780bcc0460e3e5743a79a67e5dd882a674b5e7c005d398e447eef4f04721a5d6}
+    code: {version: 0.1.0, commit: 3f5897305387762dd9e68d8c06b8c186a582d72c, dirty: true, source_sha256: e1af8d34c957d011ff592d9e6e4443df83fc0efe01ce8eee069a2a417283dafd}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_square.reference.jsonl
-    rows_sha256: 378c4f75d9c09b3fede191629dbc8ee7bb8ff0506763ca2fd349854cbc99faa9
+    rows_sha256: 824056d0ec51fe9a39ba09df10e2b7a179da3ffaeb4d44dc5ff0ab9647c4ba75
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC
