@@ -1,7 +1,8 @@
 """report.html in a real browser: Debian's headless Chromium driven by Selenium through the system chromedriver
 (`Service("/usr/bin/chromedriver")`: Selenium downloads nothing). Real runs of three campaigns (quickstart, CaR,
 the layered two-arm search, one or a few trials each) load with no console error and no request beyond file://,
-their trial table filters and sorts, their plots are drawn, a video plays for its length, and the quickstart page
+their trial table filters and sorts, their plots are drawn, the video `pih run trial --video` made of a CaR trial
+plays in the CaR page for its length, and the quickstart page
 is saved as a screenshot ($PIH_SCREENSHOTS/quickstart-report.png, else a temporary folder) for a reviewer.
 
 Skipped, with the reason, without Chromium, its driver, or Selenium (the `test` extra); about a minute in all, most
@@ -10,6 +11,7 @@ of it the three runs. `pytest -m browser` runs them (a CI step of their own).
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import os
 import shutil
@@ -49,7 +51,8 @@ RUNS = {  # campaign, trials: one page each
     "car": ("car_vertical", 1),
     "layered": ("layered_p_phase", 1),
 }
-QUICKSTART_TRACED = (0, "Archimedes spiral")  # replayed with --trace, and filmed where no video exists
+QUICKSTART_TRACED = (0, "Archimedes spiral")  # replayed with --trace
+CAR_FILMED = (0, "CaR [error at top]")  # replayed with --video (paper 001's trial, as `pih run trial` films it)
 LOCAL_SCHEMES = ("file:", "data:", "blob:", "about:")
 
 
@@ -57,27 +60,6 @@ def pih(*args: str) -> str:
     result = CliRunner().invoke(app, list(args), catch_exceptions=False)
     assert result.exit_code == 0, f"pih {' '.join(args)}\n{result.output}"
     return result.stdout
-
-
-def write_test_video(path: Path) -> bool:
-    """45 frames at 30 fps (1.5 s) of a moving bar, as H.264 MP4 (imageio-ffmpeg's own ffmpeg binary); False when
-    imageio-ffmpeg (the video extra) is not installed."""
-    import numpy as np
-
-    try:
-        import imageio_ffmpeg
-    except ImportError:
-        return False
-    path.parent.mkdir(parents=True, exist_ok=True)
-    writer = imageio_ffmpeg.write_frames(str(path), (160, 120), fps=30, codec="libx264", pix_fmt_out="yuv420p",
-                                         output_params=["-movflags", "+faststart"], macro_block_size=8)  # fmt: skip
-    writer.send(None)
-    for i in range(45):
-        frame = np.full((120, 160, 3), 255, np.uint8)
-        frame[:, : 3 * i + 10] = (0, 114, 178)
-        writer.send(frame.tobytes())
-    writer.close()
-    return True
 
 
 @pytest.fixture(scope="module")
@@ -97,9 +79,13 @@ def runs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     quickstart = made["quickstart"]
     trial, label = QUICKSTART_TRACED
     pih("run", "trial", str(quickstart), "--trial", str(trial), "--strategy", label, "--trace")
-    if not any(any(path.glob("videos/*.mp4")) for path in made.values()):
-        write_test_video(quickstart / "videos" / f"trial-{trial}-{label_slug(label)}.mp4")
     pih("report", str(quickstart))
+    if importlib.util.find_spec("imageio_ffmpeg") is not None:  # a real video: CaR's first trial, replayed and filmed
+        car, (car_trial, car_label) = made["car"], CAR_FILMED
+        video = car / "videos" / f"trial-{car_trial}-{label_slug(car_label)}.mp4"
+        video.parent.mkdir(exist_ok=True)
+        pih("run", "trial", str(car), "--trial", str(car_trial), "--strategy", car_label, "--video", str(video))
+        pih("report", str(car))
     return made
 
 
@@ -212,7 +198,7 @@ def test_a_video_of_a_trial_plays_for_its_length(runs, browser) -> None:
     imageio_ffmpeg = pytest.importorskip("imageio_ffmpeg", reason="no ffmpeg (the video extra) to measure a video")
     run, video = next(((r, v) for r in runs.values() for v in sorted(r.glob("videos/*.mp4"))), (None, None))
     if video is None:
-        pytest.skip("no video in the runs, and none could be made")
+        pytest.skip("no video in the runs: the video extra (imageio-ffmpeg) is not installed")
     _, seconds = imageio_ffmpeg.count_frames_and_secs(str(video))
     open_page(browser, run)
     element = browser.find_element(By.CSS_SELECTOR, f"video source[src='videos/{video.name}']")
