@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -143,49 +143,41 @@ def _scalar(value: Any) -> bool:
     return value is None or isinstance(value, bool | int | float | str)
 
 
+def _leaves(value: dict[str, Any], skip: set[str], prefix: str = "") -> Iterator[tuple[str, Any]]:
+    """(dotted name, value) of every field below the mappings of `value`, the nested fields (`skip`) left out."""
+    for key, item in value.items():
+        name = f"{prefix}{key}"
+        if name in skip:
+            continue
+        if isinstance(item, dict):
+            yield from _leaves(item, skip, f"{name}.")
+        else:
+            yield name, item
+
+
 def _list_widths(rows: Iterable[Row], skip: set[str]) -> dict[str, int]:
     """Per list field (not a nested one): the longest list any row holds there, or -1 where the field becomes JSON
     text (longer than MAX_LIST_COLUMNS, not all scalars, or empty in every row)."""
     widths: dict[str, int] = {}
-
-    def visit(value: dict[str, Any], prefix: str) -> None:
-        for key, item in value.items():
-            name = f"{prefix}{key}"
-            if name in skip:
-                continue
-            if isinstance(item, dict):
-                visit(item, f"{name}.")
-            elif isinstance(item, list):
+    for row in rows:
+        for name, item in _leaves(row, skip):
+            if isinstance(item, list):
                 width = len(item) if all(_scalar(x) for x in item) and len(item) <= MAX_LIST_COLUMNS else -1
                 widths[name] = -1 if widths.get(name, 0) == -1 or width == -1 else max(widths.get(name, 0), width)
-
-    for row in rows:
-        visit(row, "")
     return {name: (-1 if width == 0 else width) for name, width in widths.items()}
 
 
 def _flatten(row: Row, skip: set[str], widths: dict[str, int]) -> Row:
     """One row as {column: value}: mappings by '.', lists as `widths` says, a non-finite number as None."""
     flat: Row = {}
-
-    def visit(value: dict[str, Any], prefix: str) -> None:
-        for key, item in value.items():
-            name = f"{prefix}{key}"
-            if name in skip:
-                continue
-            if isinstance(item, dict):
-                visit(item, f"{name}.")
-            elif isinstance(item, list):
-                width = widths.get(name, -1)
-                if width == -1:
-                    flat[name] = json.dumps(_finite(item), separators=(",", ":"), allow_nan=False)
-                else:
-                    for i in range(width):
-                        flat[f"{name}.{i}"] = _finite(item[i]) if i < len(item) else None
-            else:
-                flat[name] = _finite(item)
-
-    visit(row, "")
+    for name, item in _leaves(row, skip):
+        if not isinstance(item, list):
+            flat[name] = _finite(item)
+        elif (width := widths.get(name, -1)) == -1:
+            flat[name] = json.dumps(_finite(item), separators=(",", ":"), allow_nan=False)
+        else:
+            for i in range(width):
+                flat[f"{name}.{i}"] = _finite(item[i]) if i < len(item) else None
     return flat
 
 
