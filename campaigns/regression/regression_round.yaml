@@ -20,15 +20,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_round
-    date: '2026-12-21T18:30:11+00:00'
+    date: '2026-12-21T19:22:51+00:00'
     trials: 30
     seed: 101
     campaign_hash: e695c7fda4d019b4dd22e77e5553e7759b4cd565d1b125257e9cbf09e2fda7ac
-    code: {version: 0.1.0, commit: 3f5897305387762dd9e68d8c06b8c186a582d72c, dirty: true, source_sha256: e1af8d34c957d011ff592d9e6e4443df83fc0efe01ce8eee069a2a417283dafd}
+    code: {version: 0.1.0, commit: 730003140d94d7c700fca36a2033988b042c5c13, dirty: true, source_sha256: 3c1e0e781b48593940ffb7f5320d061f565eae674ad4c67b88f07bdcb4f30795}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_round.reference.jsonl
-    rows_sha256: b4f8c1d7fbec95d4766031d2bcb50aa7c8e1700af5282d9ded4bacf8ad2203c3
+    rows_sha256: cd03ace00d2635f4bd9a77aec1703da94354d6565b34ae547938daa9c84a3b9b
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

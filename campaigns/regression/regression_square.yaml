@@ -19,15 +19,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_square
-    date: '2026-12-21T18:30:39+00:00'
+    date: '2026-12-21T19:23:18+00:00'
     trials: 6
     seed: 103
     campaign_hash: 496ce7df320d9f103fb9999541603a2719806733facfbf44998d3420371e75f8
-    code: {version: 0.1.0, commit: 3f5897305387762dd9e68d8c06b8c186a582d72c, dirty: true, source_sha256: e1af8d34c957d011ff592d9e6e4443df83fc0efe01ce8eee069a2a417283dafd}
+    code: {version: 0.1.0, commit: 730003140d94d7c700fca36a2033988b042c5c13, dirty: true, source_sha256: 3c1e0e781b48593940ffb7f5320d061f565eae674ad4c67b88f07bdcb4f30795}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_square.reference.jsonl
-    rows_sha256: 824056d0ec51fe9a39ba09df10e2b7a179da3ffaeb4d44dc5ff0ab9647c4ba75
+    rows_sha256: a442fb7dd6166f26d4bbb6f97e2d077cba7413417369fb3a73be1111d7b284c7
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC
