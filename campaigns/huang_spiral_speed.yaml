@@ -9,8 +9,8 @@
 name: huang_spiral_speed
 description: >
   Archimedes spiral (pitch 0.08 mm) and the GA-SVM position vector on the 60 mm keyed peg, from the same 30
-  starts within 0.6 mm, with the robot's move speed 2, 0.5, 0.125 and 0.03125 mm/s: spiral p·v 0.16, 0.04, 0.01
-  and 0.0025 mm²/s, the last the value the paper's 228.1 s implies.
+  starts within 0.6 mm (the first 10 of them at the two slowest speeds), with the robot's move speed 2, 0.5, 0.125
+  and 0.03125 mm/s: spiral p·v 0.16, 0.04, 0.01 and 0.0025 mm²/s, the last the value the paper's 228.1 s implies.
 seed: 20240602                   # huang_circular's: the same 30 starts as Table 2
 trials: 30                       # paper 000, IV-A: 30 sets of experiments
 scenario: keyed_60mm
@@ -25,10 +25,17 @@ strategies:
   - spiral_60mm
   - pv_ga_svm
 variants:                        # ×1/4 in speed each: p·v 0.16/4^k, k = 0..3 (the last 0.0025 mm²/s)
+  # Trials per speed. The sweep asks how the spiral's time grows as p·v falls: a start d from the hole is passed
+  # after π·d²/(p·v), and each arm's table row sets its mean time beside π·mean(d²)/(p·v) of its own starts, so
+  # the ratio of the two (the fit) is a property of each start, not of how many there are. A trial's cost grows
+  # as 1/v: at 30 trials the two slowest arms were 9/10 of the sweep's simulated time. They run the first 10 of
+  # the 30 starts (the same 10 as every other arm's first 10): their mean time is then known to about ±41 % (95 %
+  # t interval; d² is uniform on the disc) against ±22 % at 30, still far apart on a grid whose times differ 4×.
+  # The two fast arms, whose trials are cheap, keep Table 2's 30.
   - {name: 2 mm/s}               # the scenario as it is: pih's reasoned speed
   - {name: 0.5 mm/s, scenario: {robot: {move_speed_mm_s: 0.5}}}
-  - {name: 0.125 mm/s, scenario: {robot: {move_speed_mm_s: 0.125}}}
-  - {name: 0.03125 mm/s, scenario: {robot: {move_speed_mm_s: 0.03125}}}
+  - {name: 0.125 mm/s, trials: 10, scenario: {robot: {move_speed_mm_s: 0.125}}}
+  - {name: 0.03125 mm/s, trials: 10, scenario: {robot: {move_speed_mm_s: 0.03125}}}
 reference:
   source: "Huang et al., IEEE Access (paper 000), Table 2 (its speed is not stated: printed beside every arm)"
   strategies:

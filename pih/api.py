@@ -311,7 +311,7 @@ def _replay_task(run: Run, index: int, strategy: str) -> TrialTask:
     if not isinstance(index, int) or isinstance(index, bool) or not 0 <= index < spec.trials:
         raise InputError(f"trial={index!r}: the campaign has trials 0..{spec.trials - 1}")
     chosen = plan(spec, strategies=[strategy])
-    tasks = [chosen.task(index, arm) for arm in range(len(chosen.arms))]
+    tasks = chosen.trial_tasks(index)
     if len(tasks) > 1:
         labels = ", ".join(repr(t.strategy.label) for t in tasks)
         raise InputError(f"strategy={strategy!r} names {len(tasks)} arms of this run; give one label: {labels}")

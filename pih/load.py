@@ -363,17 +363,22 @@ class _Checker:
             raise InputError(f"{self.doc.locate(at)}: {key_path(at)}: {exc}") from None
 
 
-def model_digests(spec: CampaignSpec) -> dict[str, str]:
-    """SHA-256 of every model file the campaign's arms read, by its resolved path: what a run's rows depend on
-    beyond code, campaign and seed (`pih check`'s exact mode compares them)."""
-    digests = {}
+def model_files(spec: CampaignSpec) -> list[Path]:
+    """Every model file the campaign's arms read that exists, by its resolved path, once each."""
+    files: dict[str, None] = {}
     for arm in spec.arms():
         fields = model_fields(STRATEGIES.get(arm.strategy.name).Params)
         for name in sorted(fields):
             value = arm.strategy.params.get(name)
             if isinstance(value, str) and Path(value).is_file():
-                digests[value] = file_hash(Path(value))
-    return digests
+                files[value] = None
+    return [Path(f) for f in files]
+
+
+def model_digests(spec: CampaignSpec) -> dict[str, str]:
+    """SHA-256 of every model file the campaign's arms read, by its resolved path: what a run's rows depend on
+    beyond code, campaign and seed (`pih check`'s exact mode compares them)."""
+    return {str(path): file_hash(path) for path in model_files(spec)}
 
 
 def _at(data: Any, path: tuple[Any, ...]) -> Any:

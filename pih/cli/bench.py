@@ -13,8 +13,9 @@ from pih.cli.common import ConfigsOption, ModelsOption, exit_codes
 @exit_codes
 def bench(
     path: Annotated[
-        Path, typer.Argument(metavar="CAMPAIGN", help="Campaign to measure (a file, or a shipped campaign's name).")
-    ] = Path("spiral_60mm"),
+        Path | None,
+        typer.Argument(metavar="CAMPAIGN", help="Campaign to measure (a file, or a shipped campaign's name)."),
+    ] = None,
     trials: Annotated[int, typer.Option(min=1, metavar="INTEGER", help="Trials to time.")] = 12,
     jobs: Annotated[int, typer.Option(min=2, metavar="INTEGER", help="Workers for the parallel comparison.")] = 2,
     executor: Annotated[
@@ -25,6 +26,16 @@ def bench(
             "per-task overhead against the process pool, trials/s on 1 and --jobs workers, scheduler memory.",
         ),
     ] = None,
+    every: Annotated[
+        bool,
+        typer.Option(
+            "--all",
+            help="Predict what every paper's reproduction costs (`pih reproduce all`): per "
+            "campaign its simulated seconds, real-time factor and wall time on --jobs cores, from the first "
+            "--sample trials of each arm.",
+        ),
+    ] = False,
+    sample: Annotated[int, typer.Option(min=1, metavar="K", help="With --all: trials timed per arm.")] = 1,
     configs: ConfigsOption = None,
     models: ModelsOption = None,
 ) -> None:
@@ -34,6 +45,10 @@ def bench(
     With --executor dask (the dask extra), the Dask executor's figures instead: `pih bench quickstart
     --executor dask`.
 
+    With --all, what each paper's reproduction will cost on --jobs cores, before running it: the first --sample
+    trials of every arm of every campaign are timed, one to a core, and scaled to the campaign's size (training is
+    not included): `pih bench --all --sample 2` (minutes: its slowest arms simulate minutes a trial).
+
     Example: pih bench quickstart --trials 2
     """
     from pih.bench import bench_campaign, bench_dask
@@ -41,6 +56,12 @@ def bench(
     from pih.errors import InputError
     from pih.load import load_campaign
 
+    if every:
+        if path is not None:
+            raise InputError(f"--all predicts every paper's campaigns; drop {path} or --all")
+        _predict_papers(sample=sample, jobs=jobs, configs=configs, models=models)
+        return
+    path = path or Path("spiral_60mm")
     if executor not in (None, "process", "dask"):
         raise InputError(f"--executor {executor!r}: the bench measures process (the default) or dask")
     if executor == "dask":
@@ -51,3 +72,49 @@ def bench(
     lines = bench_dask(spec, jobs=jobs) if executor == "dask" else bench_campaign(spec, jobs=jobs)
     for line in lines:
         typer.echo(line)
+
+
+def _predict_papers(*, sample: int, jobs: int, configs: Path | None, models: Path | None) -> None:
+    """One line per campaign and a total per paper and for all: simulated seconds, real-time factor on one core,
+    predicted wall time on `jobs` cores."""
+    from pih.config.paper import ALL, load_papers
+    from pih.config.project import find_campaign
+    from pih.load import load_campaign
+    from pih.run.estimate import estimate_campaigns
+
+    papers = load_papers([ALL], configs=configs)
+    specs = {name: load_campaign(find_campaign(Path(name), configs=configs), configs=configs, models=models,
+                                 warnings=[])  # a missing model: its arms are reported unestimated
+             for paper, _ in papers for name in paper.campaigns}  # fmt: skip
+    estimates = {e.name: e for e in estimate_campaigns(list(specs.values()), sample=sample, jobs=jobs)}
+    grand, grand_partial = 0.0, False
+    for paper, _ in papers:
+        total, partial = 0.0, False
+        for name in paper.campaigns:
+            estimate = estimates[specs[name].name]
+            total += estimate.wall_s(jobs)
+            partial |= not estimate.complete
+            rtf = estimate.real_time_factor
+            typer.echo(
+                f"paper {paper.paper}: {name}: {estimate.rows} rows, {estimate.simulated_s:,.0f} simulated s, "
+                f"real-time factor {rtf:.2f} on one core, {_minutes(estimate.wall_s(jobs))} on {jobs} cores"
+                if rtf is not None
+                else f"paper {paper.paper}: {name}: {estimate.rows} rows, no estimate"
+            )
+            for arm in estimate.arms:
+                if arm.wall_s_per_trial is None:
+                    typer.echo(f"  {arm.label}: not estimated ({arm.problem}); the total leaves its trials out")
+        grand, grand_partial = grand + total, grand_partial or partial
+        typer.echo(f"paper {paper.paper}: {_at_least(partial)}{_minutes(total)} on {jobs} cores, training not included")
+    typer.echo(
+        f"all papers: {_at_least(grand_partial)}{_minutes(grand)} on {jobs} cores, from {sample} trial(s) "
+        "per arm timed on one core each (training, pool start-up and the last worker's tail not included)"
+    )
+
+
+def _at_least(partial: bool) -> str:
+    return "at least " if partial else ""
+
+
+def _minutes(seconds: float) -> str:
+    return f"{seconds / 60:.1f} min" if seconds >= 60 else f"{seconds:.0f} s"

@@ -435,7 +435,7 @@ def bless_run(target: Path, *, campaign: Path | None, configs: Path | None, mode
     item = Target(path, spec, directory, None, configs, models)
     manifest, rows = finished_run(directory, path)
     refuse_other_campaign(item, manifest, directory, same_seed=True)
-    expected = spec.trials * len(spec.arms())
+    expected = spec.row_count()
     if len(rows) != expected:
         raise InputError(f"--bless {target}: {len(rows)} rows, the campaign makes {expected}")
     rows_file = f"{path.stem}.reference.jsonl"

@@ -132,7 +132,8 @@ def _refuse_unresumed(steps: list[Step], *, resume: bool) -> None:
 def _trainings_needed(steps: list[Step], project: Project, *, trials: int | None, configs: Path | None,
                       models: Path | None) -> list[Path]:  # fmt: skip
     """The training set-ups whose models some campaign names and cannot use: missing, altered, or trained on
-    another scenario (what the loader refuses). A model that loads is not retrained."""
+    another scenario (what the loader refuses), or trained on another training set-up than the project's file
+    now holds (the card's `training`). A model that loads and was trained on today's set-up is not retrained."""
     from pih.errors import InputError, MissingModel, ModelFileError
     from pih.load import load_campaign
 
@@ -142,15 +143,37 @@ def _trainings_needed(steps: list[Step], project: Project, *, trials: int | None
             continue
         missing: list[MissingModel] = []
         try:
-            load_campaign(step.path, trials=trials, configs=configs, models=models, warnings=missing)
+            spec = load_campaign(step.path, trials=trials, configs=configs, models=models, warnings=missing)
         except ModelFileError as exc:
             missing.append(MissingModel(exc.path, str(exc)))
+        else:
+            needed.update(dict.fromkeys(_trained_on_another_setup(spec, project, configs=configs, models=models)))
         for problem in missing:
             config = project.training_config(problem.path)
             if config is None:
                 raise InputError(f"{step.path}: {problem}; no training set-up of this project makes it")
             needed[config] = None
     return list(needed)
+
+
+def _trained_on_another_setup(spec: CampaignSpec, project: Project, *, configs: Path | None,
+                              models: Path | None) -> list[Path]:  # fmt: skip
+    """The training set-ups of the campaign's model files whose card records another set-up than the file's."""
+    import json
+
+    from pih.cards import card_path
+    from pih.cli.train import training_spec
+    from pih.load import model_files
+
+    stale = []
+    for path in model_files(spec):
+        config = project.training_config(path)
+        if config is None:
+            continue
+        card = json.loads(card_path(path).read_text())  # the loader has read and checked it
+        if card.get("training") != training_spec(config, configs=configs, models=models).model_dump(mode="json"):
+            stale.append(config)
+    return stale
 
 
 def _say_plan(paper: str, steps: list[Step], trainings: list[Path], trials: int | None, configs: Path | None,

@@ -181,7 +181,7 @@ def trial(
     if index >= spec.trials:
         raise InputError(f"--trial {index}: the campaign has trials 0..{spec.trials - 1}")
     chosen = plan(spec, strategies=[strategy])
-    tasks = [chosen.task(index, arm) for arm in range(len(chosen.arms))]  # that trial alone is drawn
+    tasks = chosen.trial_tasks(index)  # that trial alone is drawn
     if len(tasks) > 1:
         labels = ", ".join(repr(t.strategy.label) for t in tasks)
         raise InputError(f"--strategy {strategy!r} names {len(tasks)} arms of this run; give one label: {labels}")

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -60,13 +60,10 @@ def train(
     """
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-    from pih.learn.config import TrainingSpec
-    from pih.load import load_spec, project_of, training_kind
+    from pih.load import project_of, training_kind
 
     segmentation = training_kind(path) == "segmentation"
-    if segmentation:  # the square stage's net: only its training imports the vision extra's modules
-        from pih.learn.segmentation import SegmentationTrainingSpec
-    spec = load_spec(path, SegmentationTrainingSpec if segmentation else TrainingSpec, configs=configs, models=models)
+    spec = training_spec(path, configs=configs, models=models)
     target = out or project_of(path, configs=configs, models=models).model_path(spec.out)
     progress = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
                         console=stderr)  # fmt: skip
@@ -83,6 +80,20 @@ def train(
         _train_segmentation(spec, target, str(path), progress, on_progress, bars)
         return
     _train_classifiers(spec, target, str(path), jobs, progress, on_progress, bars)
+
+
+def training_spec(path: Path, *, configs: Path | None, models: Path | None) -> Any:
+    """The training set-up at `path`, validated: a classifiers' TrainingSpec, or for `kind: segmentation` the
+    square stage's net's (only that one imports the vision extra's modules). Its JSON form is the card's
+    `training`: what `pih reproduce` compares to tell a model trained on another set-up."""
+    from pih.learn.config import TrainingSpec
+    from pih.load import load_spec, training_kind
+
+    if training_kind(path) == "segmentation":
+        from pih.learn.segmentation import SegmentationTrainingSpec
+
+        return load_spec(path, SegmentationTrainingSpec, configs=configs, models=models)
+    return load_spec(path, TrainingSpec, configs=configs, models=models)
 
 
 def _train_segmentation(spec, target, source, progress, on_progress, bars) -> None:

@@ -93,9 +93,13 @@ class ReferenceSpec(Strict):
 
 class VariantSpec(Strict):
     """One arm of a sweep: overrides deep-merged into the campaign's scenario, every strategy's params and the
-    initial error. Each strategy runs once per variant, labelled "<label> [<variant>]", from the same starts."""
+    initial error. Each strategy runs once per variant, labelled "<label> [<variant>]", from the same starts.
+
+    `trials` runs only the campaign's first N starts in this variant (the same N starts every other arm begins
+    with, so the arms stay paired): for an arm whose trials cost far more and whose question fewer answer."""
 
     name: Annotated[str, Field(min_length=1, max_length=VARIANT_MAX)]
+    trials: PositiveInt | None = None
     scenario: dict[str, Any] = {}
     params: dict[str, Any] = {}
     initial_error: dict[str, Any] = {}
@@ -110,6 +114,7 @@ class Arm:
     strategy: StrategySpec
     scenario: ScenarioSpec
     initial_error: InitialErrorSpec
+    trials: int  # the campaign's first `trials` starts (a variant may run fewer than the campaign's)
 
 
 class CampaignSpec(Strict):
@@ -137,14 +142,15 @@ class CampaignSpec(Strict):
     def arms(self) -> list[Arm]:
         """Strategies × variants, in the campaign's order (one arm per strategy when there are no variants)."""
         if not self.variants:
-            return [Arm(s.label, None, s, self.scenario, self.initial_error) for s in self.strategies]
+            return [Arm(s.label, None, s, self.scenario, self.initial_error, self.trials) for s in self.strategies]
         arms = []
         for variant in self.variants:
             scenario = ScenarioSpec.model_validate(deep_merge(self.scenario.model_dump(), variant.scenario))
             error = InitialErrorSpec.model_validate(deep_merge(self.initial_error.model_dump(), variant.initial_error))
+            trials = min(variant.trials or self.trials, self.trials)  # `--trials N` caps a variant's own count too
             for s in self.strategies:
                 strategy = s.model_copy(update={"params": deep_merge(s.params, variant.params)})
-                arms.append(Arm(f"{s.label} [{variant.name}]", variant.name, strategy, scenario, error))
+                arms.append(Arm(f"{s.label} [{variant.name}]", variant.name, strategy, scenario, error, trials))
         return arms
 
     @model_validator(mode="after")
@@ -192,8 +198,10 @@ class CampaignSpec(Strict):
         return VideoSpec() if self.video is True else self.video
 
     def row_count(self) -> int:
-        """Rows a full run writes: trials × arms."""
-        return self.trials * len(self.strategies) * max(1, len(self.variants))
+        """Rows a full run writes: trials × arms, less the starts a variant with fewer trials leaves out."""
+        if not self.variants:
+            return self.trials * len(self.strategies)
+        return sum(min(v.trials or self.trials, self.trials) for v in self.variants) * len(self.strategies)
 
     def content_hash(self) -> str:
         """SHA-256 of the resolved spec: resume refuses a run directory whose hash differs."""

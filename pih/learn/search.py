@@ -11,6 +11,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+from joblib import Parallel, delayed
 from pymoo.algorithms.soo.nonconvex.ga import GA
 from pymoo.algorithms.soo.nonconvex.pso import PSO
 from pymoo.core.callback import Callback
@@ -20,7 +21,7 @@ from pymoo.operators.mutation.bitflip import BitflipMutation
 from pymoo.operators.sampling.rnd import BinaryRandomSampling
 from pymoo.optimize import minimize
 from pymoo.termination.default import DefaultSingleObjectiveTermination
-from sklearn.model_selection import GridSearchCV, StratifiedKFold, cross_val_score
+from sklearn.model_selection import GridSearchCV, StratifiedKFold
 from sklearn.pipeline import Pipeline, make_pipeline
 from sklearn.preprocessing import MinMaxScaler
 from sklearn.svm import SVC
@@ -45,20 +46,39 @@ class SearchResult:
     history: list[float] = field(default_factory=list)  # best fitness after each generation / grid point
 
 
+def fold_accuracy(C: float, gamma: float, X: np.ndarray, y: np.ndarray, train: np.ndarray, test: np.ndarray) -> float:
+    """One fold's held-out accuracy of (C, gamma): what `cross_val_score` computes for that fold."""
+    return float(svm_pipeline(C, gamma).fit(X[train], y[train]).score(X[test], y[test]))
+
+
 class Fitness:
-    """Cross-validated accuracy of (C, gamma), cached: binary-coded GAs revisit the same points often."""
+    """Cross-validated accuracy of (C, gamma), cached: binary-coded GAs revisit the same points often.
+
+    `many` evaluates a whole population's new points at once, every (point, fold) one task for the `jobs`
+    workers: one point's five folds on two cores leave a core idle a sixth of the time, a population's do not.
+    The values are those of `cross_val_score` on the same folds, bit for bit (tests/learn/test_search.py)."""
 
     def __init__(self, X: np.ndarray, y: np.ndarray, *, folds: int, seed: int, jobs: int) -> None:
         self.X, self.y, self.jobs = X, y, jobs
         self.cv = StratifiedKFold(n_splits=folds, shuffle=True, random_state=seed)
+        self.splits = list(self.cv.split(X, y))
         self.cache: dict[tuple[float, float], float] = {}
 
     def __call__(self, C: float, gamma: float) -> float:
-        key = (float(C), float(gamma))
-        if key not in self.cache:
-            scores = cross_val_score(svm_pipeline(*key), self.X, self.y, cv=self.cv, n_jobs=self.jobs)
-            self.cache[key] = float(scores.mean())
-        return self.cache[key]
+        return self.many([(C, gamma)])[0]
+
+    def many(self, points: list[tuple[float, float]]) -> list[float]:
+        """The CV accuracy of each point, the uncached ones evaluated together."""
+        keys = [(float(C), float(gamma)) for C, gamma in points]
+        new = list(dict.fromkeys(k for k in keys if k not in self.cache))
+        if new:
+            tasks = [delayed(fold_accuracy)(*key, self.X, self.y, train, test)
+                     for key in new for train, test in self.splits]  # fmt: skip
+            scores = Parallel(n_jobs=self.jobs)(tasks) if self.jobs != 1 else [t[0](*t[1], **t[2]) for t in tasks]
+            folds = len(self.splits)
+            for i, key in enumerate(new):
+                self.cache[key] = float(np.asarray(scores[i * folds : (i + 1) * folds]).mean())
+        return [self.cache[k] for k in keys]
 
 
 class _SVMProblem(Problem):
@@ -67,7 +87,7 @@ class _SVMProblem(Problem):
         self.fitness, self.decode = fitness, decode
 
     def _evaluate(self, X: np.ndarray, out: dict, *args, **kwargs) -> None:
-        out["F"] = np.array([-self.fitness(*self.decode(x)) for x in X])
+        out["F"] = -np.array(self.fitness.many([self.decode(x) for x in X]))
 
 
 def decode_bits(bits: np.ndarray) -> tuple[float, float]:

@@ -27,11 +27,12 @@ def cv_surface(fitness: Fitness, spec: SurfaceSpec, *, on_step: Progress | None 
     """CV accuracy at every (C, gamma) of the grid, one row each."""
     values = surface_values(spec)
     rows = []
-    for C in values:
-        for gamma in values:
-            rows.append({"C": float(C), "gamma": float(gamma), "cv_accuracy": fitness(float(C), float(gamma))})
-            if on_step is not None:
-                on_step(len(rows), len(values) ** 2)
+    for C in values:  # a row of the grid at a time: its points' folds run together
+        line = [(float(C), float(gamma)) for gamma in values]
+        for (c, gamma), accuracy in zip(line, fitness.many(line), strict=True):
+            rows.append({"C": c, "gamma": gamma, "cv_accuracy": accuracy})
+        if on_step is not None:
+            on_step(len(rows), len(values) ** 2)
     return pd.DataFrame(rows)
 
 

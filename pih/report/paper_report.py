@@ -2,8 +2,9 @@
 the paper's value beside pih's with its 95 % interval and a computed verdict, then each campaign's run linked.
 
 The verdict is computed, never written by hand: a figure *holds* where the paper's value lies inside pih's 95 %
-interval (Wilson's for a rate, Student's t for a mean time), and *differs* (pih higher or lower) where it lies
-outside; over fewer than MIN_TRIALS_FOR_INTERVAL trials there is no verdict. Rates count by each arm's headline
+interval (Wilson's for a rate, Student's t for a mean time, clustered by trial for a classification accuracy),
+and *differs* (pih higher or lower) where it lies outside; over fewer than MIN_TRIALS_FOR_INTERVAL trials there
+is no verdict. Rates count by each arm's headline
 criterion (the paper's own where its strategy declares one, else ground truth), times over the trials that
 succeeded by it: the paper reported both that way.
 """
@@ -20,7 +21,7 @@ import numpy as np
 import pandas as pd
 
 from pih.report.cells import MIN_TRIALS_FOR_INTERVAL, interval_text, num, pct
-from pih.report.stats import mean_interval, wilson_interval
+from pih.report.stats import clustered_interval, mean_interval, wilson_interval
 from pih.report.summary import criterion_hits
 from pih.report.table import Table, markdown_text
 from pih.report.view import RunView
@@ -66,6 +67,8 @@ def comparisons(campaign: str, view: RunView) -> list[Comparison]:
         paper = reference.get(label) or reference.get(arm.base_label) or {}
         group = view.group(label)
         n = len(group)
+        if (accuracy := paper.get("accuracy")) is not None and n:
+            found.extend(_accuracy(campaign, label, float(accuracy), group))
         if not arm.inserts or not n:
             continue
         criterion = arm.criterion
@@ -88,6 +91,20 @@ def comparisons(campaign: str, view: RunView) -> list[Comparison]:
     return found
 
 
+def _accuracy(campaign: str, label: str, paper: float, group: pd.DataFrame) -> list[Comparison]:
+    """The arm's classification accuracy (correct / all classifications over its trials, as the paper counts it)
+    with its interval clustered by trial; none where its rows record no classifications. `n` is the trials."""
+    if "classifications" not in group or "correct" not in group:
+        return []
+    total = group["classifications"].fillna(0).astype(int).tolist()
+    correct = group["correct"].fillna(0).astype(int).tolist()
+    if not sum(total):
+        return []
+    low, high = clustered_interval(correct, total)
+    return [Comparison(campaign, label, "classification accuracy", paper, sum(correct) / sum(total), low, high,
+                       sum(1 for n in total if n))]  # fmt: skip
+
+
 def _truthy(value: Any) -> bool:
     return value is not None and not (isinstance(value, float) and math.isnan(value)) and bool(value)
 
@@ -96,15 +113,17 @@ def comparison_table(found: list[Comparison]) -> Table:
     header = ["campaign", "arm", "measure", "paper", "pih (95 % CI)", "trials", "verdict"]
     rows = []
     for c in found:
-        rate = c.measure.startswith("success rate")
+        rate = c.measure.startswith(("success rate", "classification accuracy"))
         form = pct if rate else num
         rows.append([c.campaign, c.arm, c.measure, form(c.paper),
                      f"{form(c.value)} {interval_text(c.low, c.high, c.n, form)}", str(c.n), c.verdict])  # fmt: skip
     counts = {v: sum(c.verdict == v for c in found) for v in (HOLDS, HIGHER, LOWER, TOO_FEW)}
     notes = [
         "A figure holds where the paper's value lies inside pih's 95 % interval (Wilson's for a rate, Student's t "
-        "for a mean time), and differs where it lies outside. Rates count by each arm's headline criterion (the "
-        "paper's own where it gives one, else ground truth); times are those of the trials that succeeded by it.",
+        "for a mean time, Student's t clustered by trial for a classification accuracy: one trial's "
+        "classifications share its start), and differs where it lies outside. Rates count by each arm's headline "
+        "criterion (the paper's own where it gives one, else ground truth); times are those of the trials that "
+        "succeeded by it.",
         "Of " + f"{len(found)} comparisons: " + ", ".join(f"{n} {v}" for v, n in counts.items() if n) + ".",
     ]
     return Table("headline-comparisons", header, rows, title="Headline comparisons", level=2, notes=notes)

@@ -41,3 +41,17 @@ def welch_p(a: np.ndarray, b: np.ndarray, *, alternative: str) -> float:
     if len(a) < 2 or len(b) < 2:
         return math.nan
     return float(ttest_ind(a, b, equal_var=False, alternative=alternative).pvalue)
+
+
+def clustered_interval(correct: list[int], total: list[int], *, confidence: float = 0.95) -> tuple[float, float]:
+    """Interval for the accuracy Σ correct / Σ total over trials, clustered by trial (the classifications of one
+    trial share its start and its sensor's zero error): the ratio estimator's linearised variance, Student t."""
+    c, n = np.asarray(correct, dtype=float), np.asarray(total, dtype=float)
+    keep = n > 0
+    c, n, m = c[keep], n[keep], int(keep.sum())
+    if m < 2:
+        return math.nan, math.nan
+    ratio = c.sum() / n.sum()
+    se = math.sqrt(m / (m - 1) * float(((c - ratio * n) ** 2).sum())) / n.sum()
+    half = float(t.ppf(0.5 + confidence / 2, m - 1)) * se
+    return max(0.0, ratio - half), min(1.0, ratio + half)

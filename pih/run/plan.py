@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import overload
 
 from pih.config import Arm, CampaignSpec
@@ -23,14 +24,28 @@ from pih.trial import TrialTask
 
 @dataclass(frozen=True)
 class Plan(Sequence[TrialTask]):
-    """Trials × arms, trial-major, drawn on demand: task i is trial i // arms of arm i % arms."""
+    """Trials × arms, trial-major, drawn on demand. Where every arm runs every trial, task i is trial i // arms of
+    arm i % arms; an arm with fewer trials (a variant's `trials`) drops out after its last, so the plan is a few
+    blocks of trials over which the same arms run."""
 
     spec: CampaignSpec
     arms: tuple[Arm, ...]
     peg_length_mm: tuple[float, ...]
 
+    @cached_property
+    def _blocks(self) -> tuple[tuple[int, int, int, tuple[int, ...]], ...]:
+        """(first task index, first trial, end trial, arms running them) for each block of trials."""
+        ends = sorted({arm.trials for arm in self.arms})
+        blocks, index, first = [], 0, 0
+        for end in ends:
+            running = tuple(a for a, arm in enumerate(self.arms) if arm.trials >= end)
+            blocks.append((index, first, end, running))
+            index += (end - first) * len(running)
+            first = end
+        return tuple(blocks)
+
     def __len__(self) -> int:
-        return self.spec.trials * len(self.arms)
+        return sum((end - first) * len(running) for _, first, end, running in self._blocks)
 
     @overload
     def __getitem__(self, index: int) -> TrialTask: ...
@@ -43,7 +58,9 @@ class Plan(Sequence[TrialTask]):
             index += len(self)
         if not 0 <= index < len(self):
             raise IndexError(f"task {index} of a plan of {len(self)}")
-        return self.task(index // len(self.arms), index % len(self.arms))
+        start, first, _, running = next(b for b in reversed(self._blocks) if b[0] <= index)
+        trial, slot = divmod(index - start, len(running))
+        return self.task(first + trial, running[slot])
 
     def __iter__(self) -> Iterator[TrialTask]:
         for index in range(len(self)):
@@ -63,14 +80,15 @@ class Plan(Sequence[TrialTask]):
 
     def row_keys(self) -> Iterator[RowKey]:
         """Every task's row key, in order, without drawing a start."""
-        for trial in range(self.spec.trials):
-            for arm in self.arms:
-                yield trial, arm.label, arm.variant
+        for _, first, end, running in self._blocks:
+            for trial in range(first, end):
+                for a in running:
+                    yield trial, self.arms[a].label, self.arms[a].variant
 
     def holds(self, key: RowKey) -> bool:
         """Whether `key` is a row of this plan (its trials and arms)."""
         trial, label, variant = key
-        return 0 <= trial < self.spec.trials and any(a.label == label and a.variant == variant for a in self.arms)
+        return trial >= 0 and any(a.label == label and a.variant == variant and trial < a.trials for a in self.arms)
 
     def remaining(self, done: set[RowKey]) -> Iterator[TrialTask]:
         """The tasks whose rows are not in `done`, drawn one at a time."""
@@ -78,9 +96,16 @@ class Plan(Sequence[TrialTask]):
             if key not in done:
                 yield self[index]
 
+    def trial_tasks(self, trial: int) -> list[TrialTask]:
+        """Trial `trial` of every arm (what `pih run trial` replays); an InputError names an arm that stops sooner."""
+        for arm in self.arms:
+            if not 0 <= trial < arm.trials:
+                raise InputError(f"trial {trial}: {arm.label!r} runs trials 0..{arm.trials - 1}")
+        return [self.task(trial, a) for a in range(len(self.arms))]
+
     def representatives(self) -> list[TrialTask]:
         """Trial 0 of each arm: what an executor checks before it runs anything (each arm's model files)."""
-        return [self.task(0, a) for a in range(len(self.arms))] if self.spec.trials else []
+        return [self.task(0, a) for a in range(len(self.arms))]
 
 
 def plan(spec: CampaignSpec, *, strategies: list[str] | None = None) -> Plan:

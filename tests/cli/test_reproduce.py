@@ -96,6 +96,12 @@ def test_a_paper_trains_what_is_missing_runs_its_campaigns_and_reports_computed_
     resumed = CliRunner().invoke(app, ["reproduce", "t1", "--out", "out", "--trials", "2", "--resume"])
     assert resumed.exit_code == 0, resumed.output  # everything done: nothing runs, nothing is retrained
     assert "training" not in resumed.output
+    fresh = CliRunner().invoke(app, ["reproduce", "t1", "--dry-run", "--out", "out2"])
+    assert fresh.exit_code == 0 and "would train" not in fresh.output  # the model loads, on today's set-up
+    setup = project / "configs" / "training" / "regression.yaml"
+    setup.write_text(setup.read_text().replace("seed: 2023", "seed: 2024"))
+    changed = CliRunner().invoke(app, ["reproduce", "t1", "--dry-run", "--out", "out2"])
+    assert changed.exit_code == 0 and "would train" in changed.output  # the card records the old set-up
 
 
 @pytest.mark.slow  # 10 spiral trials
@@ -115,3 +121,19 @@ def test_at_full_size_the_verdict_holds_or_differs_by_the_interval(project: Path
     assert time_line.rstrip(" |").endswith(verdict(228.1, *mean_interval(times), len(times)))
     if len(times) >= 10:
         assert time_line.rstrip(" |").endswith(LOWER)  # a few seconds, far below the 228.1 s the file says
+
+
+def test_bench_all_predicts_each_campaigns_cost_and_names_what_it_cannot(project: Path) -> None:
+    result = CliRunner().invoke(app, ["bench", "--all", "--jobs", "2"], terminal_width=200)
+    assert result.exit_code == 0, result.output
+    lines = result.output.splitlines()
+    spiral = next(line for line in lines if line.startswith("paper t1: small_spiral: "))
+    assert "10 rows" in spiral and "real-time factor" in spiral and "on 2 cores" in spiral
+    keyed = next(line for line in lines if line.startswith("paper t1: small_keyed: "))
+    missing = [line for line in lines if line.startswith("  ") and "not estimated" in line]
+    assert missing and "ga_svm.skops" in missing[0] and "Position vector" in missing[0], result.output
+    assert "real-time factor" in keyed  # its spiral arm is estimated, the classifier's arm is named as left out
+    assert lines[-2].startswith("paper t1: at least ") and "training not included" in lines[-2]
+    assert lines[-1].startswith("all papers: ") and not (project / "results").exists()  # a prediction writes nothing
+    refused = CliRunner().invoke(app, ["bench", "--all", "quickstart"])
+    assert refused.exit_code == 2 and "--all predicts every paper's campaigns" in refused.output

@@ -91,3 +91,33 @@ def test_a_variant_that_changes_what_a_model_was_trained_on_is_refused(write_cam
     data["variants"] = [{"name": "same"}, {"name": "slippery", "scenario": {"geometry": {"friction": 0.1}}}]
     with pytest.raises(InputError, match=r"variants\[1\] \('slippery'\).*pih train"):
         load_campaign(write_campaign(data), models=models["ga"].path.parent)
+
+
+FEWER_IN_ONE = [{"name": "all"}, {"name": "first two", "trials": 2}, {"name": "first four", "trials": 4}]
+
+
+def test_a_variant_with_fewer_trials_runs_the_campaigns_first_starts(write_campaign) -> None:
+    spec = load_campaign(write_campaign(small_campaign(trials=5, reference=None, variants=FEWER_IN_ONE)))
+    tasks = plan(spec)
+    keys = list(tasks.row_keys())
+    assert len(tasks) == spec.row_count() == 5 + 2 + 4 == len(keys) == len(set(keys))
+    assert [(t.trial, t.variant) for t in tasks] == [(k[0], k[2]) for k in keys]  # indexing and keys agree
+    per_variant = {v: sorted(t.trial for t in tasks if t.variant == v) for v in ("all", "first two", "first four")}
+    assert per_variant == {"all": [0, 1, 2, 3, 4], "first two": [0, 1], "first four": [0, 1, 2, 3]}
+    full = plan(load_campaign(write_campaign(small_campaign(trials=5, reference=None, variants=[{"name": "all"}]))))
+    for task in tasks:  # each start is the one the full campaign draws for that trial: the arms stay paired
+        same = full.task(task.trial, 0)
+        assert task.initial_error == same.initial_error and task.seed == same.seed
+    assert tasks.holds((1, "Archimedes spiral [first two]", "first two"))
+    assert not tasks.holds((2, "Archimedes spiral [first two]", "first two"))
+    assert [t.trial for t in tasks.remaining({(0, "Archimedes spiral [all]", "all")})][:3] == [0, 0, 1]
+    with pytest.raises(InputError, match=r"trial 3: 'Archimedes spiral \[first two\]' runs trials 0\.\.1"):
+        tasks.trial_tasks(3)
+
+
+def test_a_trials_override_caps_a_variants_own_count(write_campaign) -> None:
+    path = write_campaign(small_campaign(trials=5, reference=None, variants=FEWER_IN_ONE))
+    spec = load_campaign(path, trials=3)
+    assert [a.trials for a in spec.arms()] == [3, 2, 3] and len(plan(spec)) == spec.row_count() == 8
+    with pytest.raises(InputError, match=r"variants\[0\]\.trials: Input should be greater than 0"):
+        load_campaign(write_campaign(small_campaign(trials=5, reference=None, variants=[{"name": "x", "trials": 0}])))

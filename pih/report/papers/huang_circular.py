@@ -15,14 +15,13 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
-from scipy import stats
 
 from pih.report.cells import mean_cell, num, pct, rate_cell
 from pih.report.figure_file import FigureFile
 from pih.report.frames import column, ok_rows, success_times
 from pih.report.papers.huang_circular_figures import bias_sweep_figure, spiral_time_figure
 from pih.report.sections import PaperSection
-from pih.report.stats import mean_interval, wilson_interval
+from pih.report.stats import clustered_interval, mean_interval, wilson_interval
 from pih.report.table import Block, Table
 from pih.report.view import ArmInfo, RunView
 
@@ -148,20 +147,6 @@ def zero_error(arm: ArmInfo) -> tuple[float, float]:
     if sensor is None:
         return math.nan, math.nan
     return float(sensor.get("tare_bias_force_n", 0.0)), float(sensor.get("tare_bias_moment_nm", 0.0))
-
-
-def clustered_interval(correct: list[int], total: list[int], *, confidence: float = 0.95) -> tuple[float, float]:
-    """Interval for the accuracy Σ correct / Σ total over trials, clustered by trial (the classifications of one
-    trial share its start and its sensor's zero error): the ratio estimator's linearised variance, Student t."""
-    c, n = np.asarray(correct, dtype=float), np.asarray(total, dtype=float)
-    keep = n > 0
-    c, n, m = c[keep], n[keep], int(keep.sum())
-    if m < 2:
-        return math.nan, math.nan
-    ratio = c.sum() / n.sum()
-    se = math.sqrt(m / (m - 1) * float(((c - ratio * n) ** 2).sum())) / n.sum()
-    half = float(stats.t.ppf(0.5 + confidence / 2, m - 1)) * se
-    return max(0.0, ratio - half), min(1.0, ratio + half)
 
 
 def classification_parts(group: pd.DataFrame) -> tuple[int, int, int, int, int]:

@@ -14,10 +14,10 @@ from pih.report.papers.huang_circular import (
     PositionVectorSection,
     SpiralSection,
     classification_parts,
-    clustered_interval,
     implied_pv_mm2_s,
 )
 from pih.report.papers.huang_circular_figures import cv_surface_figure
+from pih.report.stats import clustered_interval
 from pih.report.view import RunView
 
 CAMPAIGN = {

@@ -1,0 +1,29 @@
+"""A paper's report: the classification accuracy a paper gives is compared with pih's, clustered by trial."""
+
+from __future__ import annotations
+
+import pytest
+
+from pih.report.paper_report import HOLDS, LOWER, TOO_FEW, comparisons
+from pih.report.stats import clustered_interval
+from pih.report.view import RunView
+
+CAMPAIGN = {"name": "c", "trials": 12, "reference": {"source": "t", "strategies": {"pv": {"accuracy": 0.9}}}}
+ARMS = [{"label": "pv", "strategy": "position_vector", "variant": None, "params": {}, "robot_params": {},
+         "sensor_params": {}}]  # fmt: skip
+
+
+def rows(correct: list[int], total: list[int]) -> list[dict]:
+    return [{"trial": i, "strategy": "pv", "status": "ok", "success": True, "time_s": 1.0, "initial_error": {},
+             "classifications": n, "correct": c} for i, (c, n) in enumerate(zip(correct, total, strict=True))]  # fmt: skip
+
+
+def test_a_papers_accuracy_is_compared_with_the_clustered_interval() -> None:
+    correct, total = [3, 4, 2, 4, 3, 4, 4, 3, 4, 2, 4, 3], [4] * 12
+    (found,) = [c for c in comparisons("c", RunView({"campaign": CAMPAIGN, "arms": ARMS}, rows(correct, total)))
+                if c.measure == "classification accuracy"]  # fmt: skip
+    assert found.value == pytest.approx(sum(correct) / 48) and found.n == 12 and found.paper == 0.9
+    assert (found.low, found.high) == pytest.approx(clustered_interval(correct, total))
+    assert found.verdict == (LOWER if found.high < 0.9 else HOLDS)
+    few = comparisons("c", RunView({"campaign": CAMPAIGN, "arms": ARMS}, rows(correct[:3], total[:3])))
+    assert [c.verdict for c in few if c.measure == "classification accuracy"] == [TOO_FEW]
