@@ -4,6 +4,7 @@ comparisons with computed verdicts (pih.report.paper_report), each campaign's ru
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
@@ -23,6 +24,7 @@ from pih.cli.common import (
 if TYPE_CHECKING:
     from pih.config import CampaignSpec
     from pih.config.project import Project
+    from pih.report.paper_report import Timing
     from pih.store import RunDirectory
 
 
@@ -35,6 +37,7 @@ class Step:
     run_dir: RunDirectory
     spec: CampaignSpec | None = None
     state: str = "new"  # new, resume (rows so far), done (complete)
+    seconds: float | None = None  # wall time of its run in this invocation (None: finished before it)
 
 
 @exit_codes
@@ -78,6 +81,7 @@ def reproduce(
     from pih.config.paper import load_papers
     from pih.config.project import find_project
     from pih.errors import InputError
+    from pih.report.paper_report import Timing
     from pih.run.executors import default_jobs
 
     if address is not None and executor != "dask":
@@ -92,14 +96,21 @@ def reproduce(
         if dry_run:
             _say_plan(paper.paper, steps, trainings, trials, configs, models)
             continue
+        started = time.perf_counter()
+        trained: list[tuple[str, float]] = []
         for training in trainings:
             typer.echo(f"paper {paper.paper}: training {training} (a campaign's model is missing or stale)", err=True)
+            begun = time.perf_counter()
             _train(training, jobs=jobs, configs=configs, models=models)
+            trained.append((training.stem, time.perf_counter() - begun))
         for step in steps:
             step.spec = _load(step, trials=trials, configs=configs, models=models)
-        _run_steps(paper.paper, steps, jobs=jobs or default_jobs(), executor=executor, address=address,
-                   configs=configs, models=models)  # fmt: skip
-        report = _write_report(paper.title, paper.paper, steps, root / paper.paper, trials)
+        workers = jobs or default_jobs()
+        _run_steps(paper.paper, steps, jobs=workers, executor=executor, address=address, configs=configs,
+                   models=models)  # fmt: skip
+        timing = Timing(time.perf_counter() - started, trained,
+                        [(s.name, s.seconds) for s in steps], workers, executor or "process")  # fmt: skip
+        report = _write_report(paper.title, paper.paper, steps, root / paper.paper, trials, timing)
         stdout.print(f"paper {paper.paper}: {len(steps)} campaigns", highlight=False)
         typer.echo(str(report))
 
@@ -234,6 +245,7 @@ def _run_steps(paper: str, steps: list[Step], *, jobs: int, executor: str | None
             def started(_total: int, rows: list[dict[str, Any]]) -> None:
                 bar.update(task, advance=len(rows))
 
+            begun = time.perf_counter()
             try:
                 run_campaign(step.spec, step.run_dir, jobs=jobs, executor=executor, executor_options=options,
                              resume=step.state == "resume", manifest=manifest, scene_xml=scene_xml,
@@ -245,10 +257,11 @@ def _run_steps(paper: str, steps: list[Step], *, jobs: int, executor: str | None
                     raise ExecutorFailed(f"{exc}. {again}") from None
                 typer.echo(f"interrupted: {exc}. {again}", err=True)
                 raise typer.Exit(130) from None
-            step.state = "done"
+            step.state, step.seconds = "done", time.perf_counter() - begun
 
 
-def _write_report(title: str, paper: str, steps: list[Step], folder: Path, trials: int | None) -> Path:
+def _write_report(title: str, paper: str, steps: list[Step], folder: Path, trials: int | None,
+                  timing: Timing) -> Path:  # fmt: skip
     from pih.config.editing import write_atomically
     from pih.report.build import build_report
     from pih.report.paper_report import paper_report
@@ -256,7 +269,7 @@ def _write_report(title: str, paper: str, steps: list[Step], folder: Path, trial
     runs = []
     for step in steps:
         built = build_report(step.run_dir)
-        runs.append((step.name, step.run_dir.path, built.view))
+        runs.append((step.name, step.run_dir.path, built.view, built.markdown))
     target = folder / "report.md"
-    write_atomically(target, paper_report(title, paper, runs, target, trials))
+    write_atomically(target, paper_report(title, paper, runs, target, trials, timing))
     return target

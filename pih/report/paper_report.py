@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import math
 import os
+import platform
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -129,18 +131,65 @@ def comparison_table(found: list[Comparison]) -> Table:
     return Table("headline-comparisons", header, rows, title="Headline comparisons", level=2, notes=notes)
 
 
-def paper_report(title: str, paper: str, runs: list[tuple[str, Path, RunView]], out: Path,
-                 trials: int | None) -> str:  # fmt: skip
-    """report.md of a paper's reproduction: its headline comparisons, then each campaign's run, linked."""
-    found = [c for name, _, view in runs for c in comparisons(name, view)]
+@dataclass(frozen=True)
+class Timing:
+    """What one `pih reproduce` invocation took on this machine: in all, each training, each campaign it ran
+    (None for one finished before it, by an earlier invocation), on how many workers of which executor."""
+
+    total_s: float
+    trainings: list[tuple[str, float]]
+    campaigns: list[tuple[str, float | None]]
+    workers: int
+    executor: str
+
+    def lines(self) -> list[str]:
+        ran = [(n, s) for n, s in self.campaigns if s is not None]
+        trained = sum(s for _, s in self.trainings)
+        lines = [f"- this invocation: {_duration(self.total_s)} on {self.workers} {self.executor} workers, host "
+                 f"{platform.node() or '?'} ({os.cpu_count()} cores): training {_duration(trained)}, campaigns "
+                 f"{_duration(sum(s for _, s in ran))}"]  # fmt: skip
+        lines += [f"- training `{name}`: {_duration(s)}" for name, s in self.trainings]
+        lines += [f"- `{name}`: {_duration(s)}" if s is not None else f"- `{name}`: finished by an earlier invocation"
+                  for name, s in self.campaigns]  # fmt: skip
+        return lines
+
+
+def _duration(seconds: float) -> str:
+    return f"{seconds / 60:.1f} min" if seconds >= 60 else f"{seconds:.0f} s"
+
+
+def paper_report(title: str, paper: str, runs: list[tuple[str, Path, RunView, str]], out: Path,
+                 trials: int | None, timing: Timing | None = None) -> str:  # fmt: skip
+    """report.md of a paper's reproduction: its headline comparisons, each campaign's run linked, then each
+    campaign's own report (its tables beside the paper's and its figures), headings one level down and links
+    made relative to the paper's report. `runs`: (name, run directory, view, that run's report.md text)."""
+    found = [c for name, _, view, _ in runs for c in comparisons(name, view)]
     size = (f"- **Not the paper's size:** every campaign ran {trials} trials (`--trials {trials}`); the verdicts "
             "are of that many.") if trials else "- every campaign at the size its file gives (the paper's)"  # fmt: skip
     lines: list[Any] = [f"# Paper {paper}: {title}", "", size, ""]
     lines += [comparison_table(found) if found else "No campaign of this paper gives a paper figure to compare.", ""]
+    if timing is not None:
+        lines += ["## Time", "", *timing.lines(), ""]
     lines += ["## Campaigns", ""]
-    for name, path, view in runs:
+    for name, path, view, _ in runs:
         relative = Path(os.path.relpath(path, out.parent))
         status = view.manifest.get("status", "?")
         lines.append(f"- `{name}`: {len(view.frame)} rows, run {status}: [report.md]({relative / 'report.md'}), "
                      f"[report.html]({relative / 'report.html'})")  # fmt: skip
+    for _, path, _, markdown in runs:
+        lines += ["", nested_report(markdown, Path(os.path.relpath(path, out.parent)))]
     return markdown_text(lines)
+
+
+_LINK = re.compile(r"\]\((?!https?:|#|/)([^)\s]+)\)")
+
+
+def nested_report(markdown: str, relative: Path) -> str:
+    """A campaign's report.md inside the paper's: every heading one level down (its title a section of the
+    paper's report) and every relative link (figures, their PDF and SVG, traces) rewritten through `relative`."""
+    out = []
+    for line in markdown.splitlines():
+        if line.startswith("#"):
+            line = "#" + line
+        out.append(_LINK.sub(lambda m: f"]({(relative / m.group(1)).as_posix()})", line))
+    return "\n".join(out).rstrip() + "\n"

@@ -90,12 +90,15 @@ def test_a_paper_trains_what_is_missing_runs_its_campaigns_and_reports_computed_
     assert "| small_spiral | Archimedes spiral | success rate (ground truth) | 100.0 % |" in text
     assert TOO_FEW in text  # 2 trials: no verdict
     assert "[report.html](small_spiral/report.html)" in text
+    assert "## Time" in text and "- training `regression`: " in text and "- `small_spiral`: " in text
+    assert "\n## small_spiral\n" in text and "![Figure 1](small_spiral/final_offset.png)" in text  # inlined, linked
 
     again = CliRunner().invoke(app, ["reproduce", "t1", "--out", "out", "--trials", "2"])
     assert again.exit_code == 2 and "finish them with --resume" in again.output
     resumed = CliRunner().invoke(app, ["reproduce", "t1", "--out", "out", "--trials", "2", "--resume"])
     assert resumed.exit_code == 0, resumed.output  # everything done: nothing runs, nothing is retrained
     assert "training" not in resumed.output
+    assert "- `small_spiral`: finished by an earlier invocation" in report.read_text()
     fresh = CliRunner().invoke(app, ["reproduce", "t1", "--dry-run", "--out", "out2"])
     assert fresh.exit_code == 0 and "would train" not in fresh.output  # the model loads, on today's set-up
     setup = project / "configs" / "training" / "regression.yaml"

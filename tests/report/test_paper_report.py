@@ -14,8 +14,9 @@ ARMS = [{"label": "pv", "strategy": "position_vector", "variant": None, "params"
 
 
 def rows(correct: list[int], total: list[int]) -> list[dict]:
+    pairs = enumerate(zip(correct, total, strict=True))
     return [{"trial": i, "strategy": "pv", "status": "ok", "success": True, "time_s": 1.0, "initial_error": {},
-             "classifications": n, "correct": c} for i, (c, n) in enumerate(zip(correct, total, strict=True))]  # fmt: skip
+             "classifications": n, "correct": c} for i, (c, n) in pairs]  # fmt: skip
 
 
 def test_a_papers_accuracy_is_compared_with_the_clustered_interval() -> None:
@@ -27,3 +28,15 @@ def test_a_papers_accuracy_is_compared_with_the_clustered_interval() -> None:
     assert found.verdict == (LOWER if found.high < 0.9 else HOLDS)
     few = comparisons("c", RunView({"campaign": CAMPAIGN, "arms": ARMS}, rows(correct[:3], total[:3])))
     assert [c.verdict for c in few if c.measure == "classification accuracy"] == [TOO_FEW]
+
+
+def test_a_campaigns_report_nests_one_level_down_with_its_links_through_its_folder() -> None:
+    from pathlib import Path
+
+    from pih.report.paper_report import nested_report
+
+    text = "# c\n\n## Figures\n\n![Figure 1](a.png)\n\n([PDF](a.pdf)) [x](https://e.org/a) [y](#top)\n"
+    nested = nested_report(text, Path("c"))
+    assert nested.splitlines()[0] == "## c" and "### Figures" in nested
+    assert "![Figure 1](c/a.png)" in nested and "[PDF](c/a.pdf)" in nested
+    assert "[x](https://e.org/a)" in nested and "[y](#top)" in nested  # absolute links and anchors stay
