@@ -205,6 +205,7 @@ def _say_plan(paper: str, steps: list[Step], trainings: list[Path], trials: int 
         what = "would finish" if step.state == "resume" else "would run"
         size = f"{rows} trial rows" if rows is not None else "its trials"
         typer.echo(f"paper {paper}: {step.name}: {what} {size} into {step.run_dir.path}")
+    typer.echo(f"paper {paper}: what it costs on this machine, before running it: pih bench --all")
 
 
 def _train(config: Path, *, jobs: int, configs: Path | None, models: Path | None) -> None:

@@ -71,6 +71,8 @@ def comparisons(campaign: str, view: RunView) -> list[Comparison]:
         n = len(group)
         if (accuracy := paper.get("accuracy")) is not None and n:
             found.extend(_accuracy(campaign, label, float(accuracy), group))
+        for field, value in (paper.get("values") or {}).items():
+            found.extend(_mean_of(campaign, label, field, float(value), group))
         if not arm.inserts or not n:
             continue
         criterion = arm.criterion
@@ -107,6 +109,19 @@ def _accuracy(campaign: str, label: str, paper: float, group: pd.DataFrame) -> l
                        sum(1 for n in total if n))]  # fmt: skip
 
 
+def _mean_of(campaign: str, label: str, field: str, paper: float, group: pd.DataFrame) -> list[Comparison]:
+    """A row field the paper gives a value for (`reference.strategies.<arm>.values`), as its mean over the arm's
+    trials that ran cleanly and recorded it, with Student's t interval; none where no row has it."""
+    if field not in group:
+        return []
+    clean = group[group["status"] == "ok"] if "status" in group else group
+    values = pd.to_numeric(clean[field], errors="coerce").dropna().to_numpy(dtype=float)
+    if not len(values):
+        return []
+    low, high = mean_interval(values)
+    return [Comparison(campaign, label, f"mean {field}", paper, float(values.mean()), low, high, len(values))]
+
+
 def _truthy(value: Any) -> bool:
     return value is not None and not (isinstance(value, float) and math.isnan(value)) and bool(value)
 
@@ -125,7 +140,8 @@ def comparison_table(found: list[Comparison]) -> Table:
         "for a mean time, Student's t clustered by trial for a classification accuracy: one trial's "
         "classifications share its start), and differs where it lies outside. Rates count by each arm's headline "
         "criterion (the paper's own where it gives one, else ground truth); times are those of the trials that "
-        "succeeded by it.",
+        "succeeded by it; a paper's other values (`mean <field>`) are the field's mean over the trials that ran "
+        "cleanly.",
         "Of " + f"{len(found)} comparisons: " + ", ".join(f"{n} {v}" for v, n in counts.items() if n) + ".",
     ]
     return Table("headline-comparisons", header, rows, title="Headline comparisons", level=2, notes=notes)
@@ -145,8 +161,9 @@ class Timing:
     def lines(self) -> list[str]:
         ran = [(n, s) for n, s in self.campaigns if s is not None]
         trained = sum(s for _, s in self.trainings)
+        training = f"training {_duration(trained)}" if self.trainings else "nothing to train"
         lines = [f"- this invocation: {_duration(self.total_s)} on {self.workers} {self.executor} workers, host "
-                 f"{platform.node() or '?'} ({os.cpu_count()} cores): training {_duration(trained)}, campaigns "
+                 f"{platform.node() or '?'} ({os.cpu_count()} cores): {training}, campaigns "
                  f"{_duration(sum(s for _, s in ran))}"]  # fmt: skip
         lines += [f"- training `{name}`: {_duration(s)}" for name, s in self.trainings]
         lines += [f"- `{name}`: {_duration(s)}" if s is not None else f"- `{name}`: finished by an earlier invocation"

@@ -40,3 +40,15 @@ def test_a_campaigns_report_nests_one_level_down_with_its_links_through_its_fold
     assert nested.splitlines()[0] == "## c" and "### Figures" in nested
     assert "![Figure 1](c/a.png)" in nested and "[PDF](c/a.pdf)" in nested
     assert "[x](https://e.org/a)" in nested and "[y](#top)" in nested  # absolute links and anchors stay
+
+
+def test_a_papers_other_values_are_compared_with_the_fields_mean() -> None:
+    values = {"power_w": 1.0, "absent": 2.0}
+    campaign = {"name": "c", "trials": 12, "reference": {"source": "t", "strategies": {"pv": {"values": values}}}}
+    power = [0.9, 1.1, 1.0, 0.95, 1.05, 1.2, 0.8, 1.0, 1.1, 0.9, 1.0, 1.0]
+    records = [{**r, "power_w": w} for r, w in zip(rows([1] * 12, [1] * 12), power, strict=True)]
+    records[0]["status"] = "invalid"  # an invalid trial's value is not counted
+    found = [c for c in comparisons("c", RunView({"campaign": campaign, "arms": ARMS}, records))
+             if c.measure.startswith("mean ")]  # fmt: skip
+    assert [c.measure for c in found] == ["mean power_w"] and found[0].n == 11
+    assert found[0].value == pytest.approx(sum(power[1:]) / 11) and found[0].verdict == HOLDS
