@@ -28,10 +28,12 @@ variants:                        # ×1/4 in speed each: p·v 0.16/4^k, k = 0..3 
   # Trials per speed. The sweep asks how the spiral's time grows as p·v falls: a start d from the hole is passed
   # after π·d²/(p·v), and each arm's table row sets its mean time beside π·mean(d²)/(p·v) of its own starts, so
   # the ratio of the two (the fit) is a property of each start, not of how many there are. A trial's cost grows
-  # as 1/v: at 30 trials the two slowest arms were 9/10 of the sweep's simulated time. They run the first 10 of
+  # as 1/v: at 30 trials the two slowest speeds were 93 % of the sweep's simulated time. They run the first 10 of
   # the 30 starts (the same 10 as every other arm's first 10): their mean time is then known to about ±41 % (95 %
   # t interval; d² is uniform on the disc) against ±22 % at 30, still far apart on a grid whose times differ 4×.
-  # The two fast arms, whose trials are cheap, keep Table 2's 30.
+  # The two fast arms, whose trials are cheap, keep Table 2's 30. Measured against the run of all 30 (rows of
+  # the shared starts identical): mean time / π·mean(d²)/(p·v) 0.923 → 0.921 at 0.03125 mm/s, 0.930 → 0.927 at
+  # 0.125; the slowest mean 229.8 s [183.8, 275.7] → 254.3 s [176.0, 332.6], both holding the paper's 228.1 s.
   - {name: 2 mm/s}               # the scenario as it is: pih's reasoned speed
   - {name: 0.5 mm/s, scenario: {robot: {move_speed_mm_s: 0.5}}}
   - {name: 0.125 mm/s, trials: 10, scenario: {robot: {move_speed_mm_s: 0.125}}}

@@ -35,7 +35,7 @@ def bench(
             "--sample trials of each arm.",
         ),
     ] = False,
-    sample: Annotated[int, typer.Option(min=1, metavar="K", help="With --all: trials timed per arm.")] = 1,
+    sample: Annotated[int, typer.Option(min=1, metavar="K", help="With --all: trials timed per arm.")] = 2,
     configs: ConfigsOption = None,
     models: ModelsOption = None,
 ) -> None:
@@ -47,7 +47,7 @@ def bench(
 
     With --all, what each paper's reproduction will cost on --jobs cores, before running it: the first --sample
     trials of every arm of every campaign are timed, one to a core, and scaled to the campaign's size (training is
-    not included): `pih bench --all --sample 2` (minutes: its slowest arms simulate minutes a trial).
+    not included): `pih bench --all` (about 2½ min on 2 cores at the default 2 trials per arm).
 
     Example: pih bench quickstart --trials 2
     """

@@ -10,7 +10,7 @@ from dataclasses import dataclass, replace
 from pih.config import Arm, CampaignSpec
 from pih.run.executors import make_executor
 from pih.run.plan import plan
-from pih.trial import TrialTask, run_trial
+from pih.trial import TrialTask, run_trial, scene_for
 
 
 @dataclass(frozen=True)
@@ -83,6 +83,7 @@ def sample_tasks(spec: CampaignSpec, sample: int) -> list[TrialTask]:
 def time_trial(item: tuple[str, TrialTask]) -> SampledTrial:
     """Run one sampled trial in this worker and say what it cost (a module-level function: the pool pickles it)."""
     campaign, task = item
+    scene_for(task.scenario)  # built once per worker in a campaign too: not part of a trial's cost
     row = run_trial(task).row
     return SampledTrial(campaign, task.strategy.label, float(row["time_s"]), float(row["wall_s"]), row["status"],
                         str(row["reason"]))  # fmt: skip

@@ -121,3 +121,13 @@ def test_a_trials_override_caps_a_variants_own_count(write_campaign) -> None:
     assert [a.trials for a in spec.arms()] == [3, 2, 3] and len(plan(spec)) == spec.row_count() == 8
     with pytest.raises(InputError, match=r"variants\[0\]\.trials: Input should be greater than 0"):
         load_campaign(write_campaign(small_campaign(trials=5, reference=None, variants=[{"name": "x", "trials": 0}])))
+
+
+def test_validate_counts_the_rows_a_variant_with_fewer_trials_leaves_out(write_campaign) -> None:
+    from typer.testing import CliRunner
+
+    from pih.cli import app
+
+    path = write_campaign(small_campaign(trials=5, reference=None, variants=FEWER_IN_ONE))
+    result = CliRunner().invoke(app, ["validate", str(path)], terminal_width=200)
+    assert result.exit_code == 0 and "5 trials x 1 strategies x 3 variants = 11 rows" in result.output, result.output
