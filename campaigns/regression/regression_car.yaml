@@ -21,15 +21,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_car
-    date: '2026-12-21T19:21:40+00:00'
+    date: '2026-12-21T21:50:44+00:00'
     trials: 20
     seed: 104
     campaign_hash: c122951159eda82aa204f3753aaeef8c51788b51fad32d4c3950ed48593af22d
-    code: {version: 0.1.0, commit: 730003140d94d7c700fca36a2033988b042c5c13, dirty: false, source_sha256: 3c1e0e781b48593940ffb7f5320d061f565eae674ad4c67b88f07bdcb4f30795}
+    code: {version: 0.1.0, commit: 0c7e24b2bb6d9ad28f5ab73eeda2c78418d40f98, dirty: false, source_sha256: f31876c24930929641e03ee2a31e1e58c555ebfc4dffafc13d0ec0ab0884347c}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_car.reference.jsonl
-    rows_sha256: e488b76597fe3d602d2f1fb84bea7bf654c4fb09883131cef5bfaf326fa18f9b
+    rows_sha256: 0f1d3092a32bf7d4edb9d3dee70aa08482ecec75cdcb9b5bad7b35ec982a0c4f
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

@@ -19,15 +19,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_keyed
-    date: '2026-12-21T19:22:02+00:00'
+    date: '2026-12-21T21:51:08+00:00'
     trials: 20
     seed: 102
     campaign_hash: cf65f5b1c7fd982df774df50c2aaf6e19b1a4780192c3d20859feb40eac04928
-    code: {version: 0.1.0, commit: 730003140d94d7c700fca36a2033988b042c5c13, dirty: true, source_sha256: 3c1e0e781b48593940ffb7f5320d061f565eae674ad4c67b88f07bdcb4f30795}
+    code: {version: 0.1.0, commit: 0c7e24b2bb6d9ad28f5ab73eeda2c78418d40f98, dirty: true, source_sha256: f31876c24930929641e03ee2a31e1e58c555ebfc4dffafc13d0ec0ab0884347c}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {'models:regression/ga_svm.skops': 73e893f1011324305b5f9fd19793171bd478832e1e9754f78f4472acce5bb220}
     rows: regression_keyed.reference.jsonl
-    rows_sha256: f267f284e627077a2c9de2fe7c3a2b2801205435cbb98c7a50ec0dd1968dfd40
+    rows_sha256: 1d4ba7d41b4476e070daeec803bd36ca6405e43e2c7f1b67b167d30cba93c600
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

@@ -20,15 +20,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_round
-    date: '2026-12-21T19:22:51+00:00'
+    date: '2026-12-21T21:51:58+00:00'
     trials: 30
     seed: 101
     campaign_hash: e695c7fda4d019b4dd22e77e5553e7759b4cd565d1b125257e9cbf09e2fda7ac
-    code: {version: 0.1.0, commit: 730003140d94d7c700fca36a2033988b042c5c13, dirty: true, source_sha256: 3c1e0e781b48593940ffb7f5320d061f565eae674ad4c67b88f07bdcb4f30795}
+    code: {version: 0.1.0, commit: 0c7e24b2bb6d9ad28f5ab73eeda2c78418d40f98, dirty: true, source_sha256: f31876c24930929641e03ee2a31e1e58c555ebfc4dffafc13d0ec0ab0884347c}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_round.reference.jsonl
-    rows_sha256: cd03ace00d2635f4bd9a77aec1703da94354d6565b34ae547938daa9c84a3b9b
+    rows_sha256: f6d1c8e77f2374e58bb9605c4d2174661ef6639da17bb0181f9e277da92c06a9
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC
