@@ -79,18 +79,28 @@ def _predict_papers(*, sample: int, jobs: int, configs: Path | None, models: Pat
     predicted wall time on `jobs` cores."""
     from pih.config.paper import ALL, load_papers
     from pih.config.project import find_campaign
+    from pih.errors import InputError
     from pih.load import load_campaign
     from pih.run.estimate import estimate_campaigns
 
     papers = load_papers([ALL], configs=configs)
-    specs = {name: load_campaign(find_campaign(Path(name), configs=configs), configs=configs, models=models,
-                                 warnings=[])  # a missing model: its arms are reported unestimated
-             for paper, _ in papers for name in paper.campaigns}  # fmt: skip
+    specs, unloadable = {}, {}
+    for paper, _ in papers:
+        for name in paper.campaigns:
+            try:  # a missing model: its arms are reported unestimated
+                specs[name] = load_campaign(find_campaign(Path(name), configs=configs), configs=configs,
+                                            models=models, warnings=[])  # fmt: skip
+            except InputError as exc:  # e.g. the base install, without the square stage's vision extra
+                unloadable[name] = str(exc).splitlines()[0]
     estimates = {e.name: e for e in estimate_campaigns(list(specs.values()), sample=sample, jobs=jobs)}
     grand, grand_partial = 0.0, False
     for paper, _ in papers:
         total, partial = 0.0, False
         for name in paper.campaigns:
+            if name in unloadable:
+                partial = True
+                typer.echo(f"paper {paper.paper}: {name}: not estimated ({unloadable[name]})")
+                continue
             estimate = estimates[specs[name].name]
             total += estimate.wall_s(jobs)
             partial |= not estimate.complete

@@ -127,6 +127,9 @@ def test_at_full_size_the_verdict_holds_or_differs_by_the_interval(project: Path
 
 
 def test_bench_all_predicts_each_campaigns_cost_and_names_what_it_cannot(project: Path) -> None:
+    (project / "campaigns" / "broken.yaml").write_text("name: broken\nseed: 1\n")  # no trials, no scenario
+    paper = {"paper": "t1", "title": "a test paper", "campaigns": ["small_spiral", "small_keyed", "broken"]}
+    (project / "configs" / "papers" / "t1.yaml").write_text(yaml.safe_dump(paper))
     result = CliRunner().invoke(app, ["bench", "--all", "--jobs", "2"], terminal_width=200)
     assert result.exit_code == 0, result.output
     lines = result.output.splitlines()
@@ -136,6 +139,7 @@ def test_bench_all_predicts_each_campaigns_cost_and_names_what_it_cannot(project
     missing = [line for line in lines if line.startswith("  ") and "not estimated" in line]
     assert missing and "ga_svm.skops" in missing[0] and "Position vector" in missing[0], result.output
     assert "real-time factor" in keyed  # its spiral arm is estimated, the classifier's arm is named as left out
+    assert any(line.startswith("paper t1: broken: not estimated (") and "broken.yaml" in line for line in lines)
     assert lines[-2].startswith("paper t1: at least ") and "training not included" in lines[-2]
     assert lines[-1].startswith("all papers: ") and not (project / "results").exists()  # a prediction writes nothing
     refused = CliRunner().invoke(app, ["bench", "--all", "quickstart"])
