@@ -21,15 +21,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_car
-    date: '2026-12-21T21:50:44+00:00'
+    date: '2026-12-21T21:56:13+00:00'
     trials: 20
     seed: 104
     campaign_hash: c122951159eda82aa204f3753aaeef8c51788b51fad32d4c3950ed48593af22d
-    code: {version: 0.1.0, commit: 0c7e24b2bb6d9ad28f5ab73eeda2c78418d40f98, dirty: false, source_sha256: f31876c24930929641e03ee2a31e1e58c555ebfc4dffafc13d0ec0ab0884347c}
+    code: {version: 0.1.0, commit: efdaa85bcfa7b0d8aab35bfff6c5b6735ada0985, dirty: false, source_sha256: 0e0c900a032348a0bea3694f9266a0b2d294b40def5f0cb6ba63319d5a2be95a}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_car.reference.jsonl
-    rows_sha256: 0f1d3092a32bf7d4edb9d3dee70aa08482ecec75cdcb9b5bad7b35ec982a0c4f
+    rows_sha256: 932b895234914988417909a8845aacb6986e0eef213ee5ef59f660ffd216fffe
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

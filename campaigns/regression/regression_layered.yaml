@@ -25,15 +25,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_layered
-    date: '2026-12-21T21:51:29+00:00'
+    date: '2026-12-21T21:57:07+00:00'
     trials: 8
     seed: 105
     campaign_hash: 0ec606b7988e7f622acb5234c460f0c7ccf0a71e35346a5c1f55cf5e306bcdd1
-    code: {version: 0.1.0, commit: 0c7e24b2bb6d9ad28f5ab73eeda2c78418d40f98, dirty: true, source_sha256: f31876c24930929641e03ee2a31e1e58c555ebfc4dffafc13d0ec0ab0884347c}
+    code: {version: 0.1.0, commit: efdaa85bcfa7b0d8aab35bfff6c5b6735ada0985, dirty: true, source_sha256: 0e0c900a032348a0bea3694f9266a0b2d294b40def5f0cb6ba63319d5a2be95a}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_layered.reference.jsonl
-    rows_sha256: 5083702b91488e759d6b472d4a8b5feb16891cb485d0bf772985bf093a572a1b
+    rows_sha256: f3ee9429cfa7ed52dfe577e79fc08464c740c95ba45000195c598dc3ba86ca56
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

@@ -20,15 +20,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_round
-    date: '2026-12-21T21:51:58+00:00'
+    date: '2026-12-21T21:57:34+00:00'
     trials: 30
     seed: 101
     campaign_hash: e695c7fda4d019b4dd22e77e5553e7759b4cd565d1b125257e9cbf09e2fda7ac
-    code: {version: 0.1.0, commit: 0c7e24b2bb6d9ad28f5ab73eeda2c78418d40f98, dirty: true, source_sha256: f31876c24930929641e03ee2a31e1e58c555ebfc4dffafc13d0ec0ab0884347c}
+    code: {version: 0.1.0, commit: efdaa85bcfa7b0d8aab35bfff6c5b6735ada0985, dirty: true, source_sha256: 0e0c900a032348a0bea3694f9266a0b2d294b40def5f0cb6ba63319d5a2be95a}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_round.reference.jsonl
-    rows_sha256: f6d1c8e77f2374e58bb9605c4d2174661ef6639da17bb0181f9e277da92c06a9
+    rows_sha256: 6c3ca7049ebc52f914590d70f3ae73dffb532a86991923222201b8c77c5b46dc
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

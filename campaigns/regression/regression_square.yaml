@@ -19,15 +19,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_square
-    date: '2026-12-21T21:52:23+00:00'
+    date: '2026-12-21T21:57:57+00:00'
     trials: 6
     seed: 103
     campaign_hash: 496ce7df320d9f103fb9999541603a2719806733facfbf44998d3420371e75f8
-    code: {version: 0.1.0, commit: 0c7e24b2bb6d9ad28f5ab73eeda2c78418d40f98, dirty: true, source_sha256: f31876c24930929641e03ee2a31e1e58c555ebfc4dffafc13d0ec0ab0884347c}
+    code: {version: 0.1.0, commit: efdaa85bcfa7b0d8aab35bfff6c5b6735ada0985, dirty: true, source_sha256: 0e0c900a032348a0bea3694f9266a0b2d294b40def5f0cb6ba63319d5a2be95a}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_square.reference.jsonl
-    rows_sha256: e2ac99ea3fe4fbe454f2a25963eb52175eb843ec2c63bb47007ac13778e86946
+    rows_sha256: 8d4c836137bc28185fbc6b96faae22ae030d5a8f15fa2d6dfd4bda7286bfe102
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC
