@@ -81,6 +81,7 @@ def _predict_papers(*, sample: int, jobs: int, configs: Path | None, models: Pat
     from pih.config.project import find_campaign
     from pih.errors import InputError
     from pih.load import load_campaign
+    from pih.report.cells import duration_text
     from pih.run.estimate import estimate_campaigns
 
     papers = load_papers([ALL], configs=configs)
@@ -107,7 +108,7 @@ def _predict_papers(*, sample: int, jobs: int, configs: Path | None, models: Pat
             rtf = estimate.real_time_factor
             typer.echo(
                 f"paper {paper.paper}: {name}: {estimate.rows} rows, {estimate.simulated_s:,.0f} simulated s, "
-                f"real-time factor {rtf:.2f} on one core, {_minutes(estimate.wall_s(jobs))} on {jobs} cores"
+                f"real-time factor {rtf:.2f} on one core, {duration_text(estimate.wall_s(jobs))} on {jobs} cores"
                 if rtf is not None
                 else f"paper {paper.paper}: {name}: {estimate.rows} rows, no estimate"
             )
@@ -115,16 +116,13 @@ def _predict_papers(*, sample: int, jobs: int, configs: Path | None, models: Pat
                 if arm.wall_s_per_trial is None:
                     typer.echo(f"  {arm.label}: not estimated ({arm.problem}); the total leaves its trials out")
         grand, grand_partial = grand + total, grand_partial or partial
-        typer.echo(f"paper {paper.paper}: {_at_least(partial)}{_minutes(total)} on {jobs} cores, training not included")
+        at_least = _at_least(partial)
+        typer.echo(f"paper {paper.paper}: {at_least}{duration_text(total)} on {jobs} cores, training not included")
     typer.echo(
-        f"all papers: {_at_least(grand_partial)}{_minutes(grand)} on {jobs} cores, from {sample} trial(s) "
+        f"all papers: {_at_least(grand_partial)}{duration_text(grand)} on {jobs} cores, from {sample} trial(s) "
         "per arm timed on one core each (training, pool start-up and the last worker's tail not included)"
     )
 
 
 def _at_least(partial: bool) -> str:
     return "at least " if partial else ""
-
-
-def _minutes(seconds: float) -> str:
-    return f"{seconds / 60:.1f} min" if seconds >= 60 else f"{seconds:.0f} s"

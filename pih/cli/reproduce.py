@@ -176,13 +176,16 @@ def _trained_on_another_setup(spec: CampaignSpec, project: Project, *, configs: 
     from pih.cli.train import training_spec
     from pih.load import model_files
 
+    setups: dict[Path, Any] = {}  # each training file read once, however many of its models the campaign names
     stale = []
     for path in model_files(spec):
         config = project.training_config(path)
-        if config is None:
+        if config is None or config in stale:
             continue
+        if config not in setups:
+            setups[config] = training_spec(config, configs=configs, models=models).model_dump(mode="json")
         card = json.loads(card_path(path).read_text())  # the loader has read and checked it
-        if card.get("training") != training_spec(config, configs=configs, models=models).model_dump(mode="json"):
+        if card.get("training") != setups[config]:
             stale.append(config)
     return stale
 

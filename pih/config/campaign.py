@@ -147,7 +147,7 @@ class CampaignSpec(Strict):
         for variant in self.variants:
             scenario = ScenarioSpec.model_validate(deep_merge(self.scenario.model_dump(), variant.scenario))
             error = InitialErrorSpec.model_validate(deep_merge(self.initial_error.model_dump(), variant.initial_error))
-            trials = min(variant.trials or self.trials, self.trials)  # `--trials N` caps a variant's own count too
+            trials = self.variant_trials(variant)
             for s in self.strategies:
                 strategy = s.model_copy(update={"params": deep_merge(s.params, variant.params)})
                 arms.append(Arm(f"{s.label} [{variant.name}]", variant.name, strategy, scenario, error, trials))
@@ -201,7 +201,12 @@ class CampaignSpec(Strict):
         """Rows a full run writes: trials × arms, less the starts a variant with fewer trials leaves out."""
         if not self.variants:
             return self.trials * len(self.strategies)
-        return sum(min(v.trials or self.trials, self.trials) for v in self.variants) * len(self.strategies)
+        return sum(self.variant_trials(v) for v in self.variants) * len(self.strategies)
+
+    def variant_trials(self, variant: VariantSpec) -> int:
+        """The trials a variant's arms run: its own `trials`, never more than the campaign's (so `--trials N`
+        caps a variant's count too)."""
+        return min(variant.trials or self.trials, self.trials)
 
     def content_hash(self) -> str:
         """SHA-256 of the resolved spec: resume refuses a run directory whose hash differs."""

@@ -41,3 +41,8 @@ def mean_cell(mean: float | None, low: float | None, high: float | None, n: int 
 def num(value: float | None) -> str:
     """Two decimals; missing (None or NaN) → "–"."""
     return "–" if _missing(value) else f"{value:.2f}"
+
+
+def duration_text(seconds: float) -> str:
+    """Wall time as a person reads it: seconds under a minute, else minutes to a tenth."""
+    return f"{seconds / 60:.1f} min" if seconds >= 60 else f"{seconds:.0f} s"

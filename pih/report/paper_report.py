@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from pih.report.cells import MIN_TRIALS_FOR_INTERVAL, interval_text, num, pct
+from pih.report.cells import MIN_TRIALS_FOR_INTERVAL, duration_text, interval_text, num, pct
 from pih.report.stats import clustered_interval, mean_interval, wilson_interval
 from pih.report.summary import criterion_hits
 from pih.report.table import Table, markdown_text
@@ -161,18 +161,14 @@ class Timing:
     def lines(self) -> list[str]:
         ran = [(n, s) for n, s in self.campaigns if s is not None]
         trained = sum(s for _, s in self.trainings)
-        training = f"training {_duration(trained)}" if self.trainings else "nothing to train"
-        lines = [f"- this invocation: {_duration(self.total_s)} on {self.workers} {self.executor} workers, host "
+        training = f"training {duration_text(trained)}" if self.trainings else "nothing to train"
+        lines = [f"- this invocation: {duration_text(self.total_s)} on {self.workers} {self.executor} workers, host "
                  f"{platform.node() or '?'} ({os.cpu_count()} cores): {training}, campaigns "
-                 f"{_duration(sum(s for _, s in ran))}"]  # fmt: skip
-        lines += [f"- training `{name}`: {_duration(s)}" for name, s in self.trainings]
-        lines += [f"- `{name}`: {_duration(s)}" if s is not None else f"- `{name}`: finished by an earlier invocation"
-                  for name, s in self.campaigns]  # fmt: skip
+                 f"{duration_text(sum(s for _, s in ran))}"]  # fmt: skip
+        lines += [f"- training `{name}`: {duration_text(s)}" for name, s in self.trainings]
+        earlier = "finished by an earlier invocation"
+        lines += [f"- `{name}`: {duration_text(s) if s is not None else earlier}" for name, s in self.campaigns]
         return lines
-
-
-def _duration(seconds: float) -> str:
-    return f"{seconds / 60:.1f} min" if seconds >= 60 else f"{seconds:.0f} s"
 
 
 def paper_report(title: str, paper: str, runs: list[tuple[str, Path, RunView, str]], out: Path,
