@@ -19,15 +19,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_keyed
-    date: '2026-12-21T21:56:45+00:00'
+    date: '2026-12-21T22:08:00+00:00'
     trials: 20
     seed: 102
     campaign_hash: cf65f5b1c7fd982df774df50c2aaf6e19b1a4780192c3d20859feb40eac04928
-    code: {version: 0.1.0, commit: efdaa85bcfa7b0d8aab35bfff6c5b6735ada0985, dirty: true, source_sha256: 0e0c900a032348a0bea3694f9266a0b2d294b40def5f0cb6ba63319d5a2be95a}
+    code: {version: 0.1.0, commit: 3fa34606251c33bc416db49ad0835e34dd5ed628, dirty: true, source_sha256: 45c567aec37f2b083932c511bde3e7bb6db9526869cfa2161271d38d97d1cb5e}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {'models:regression/ga_svm.skops': 73e893f1011324305b5f9fd19793171bd478832e1e9754f78f4472acce5bb220}
     rows: regression_keyed.reference.jsonl
-    rows_sha256: e2b5c82c09422f6f1a70966a494d31f2c295c1d19ff0bac98f62a2a81b2eff19
+    rows_sha256: f956144be092a72569dbbaa21725a490f2d83fc4fc69844b87c7085da27d6daa
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

@@ -20,15 +20,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_round
-    date: '2026-12-21T21:57:34+00:00'
+    date: '2026-12-21T22:10:20+00:00'
     trials: 30
     seed: 101
     campaign_hash: e695c7fda4d019b4dd22e77e5553e7759b4cd565d1b125257e9cbf09e2fda7ac
-    code: {version: 0.1.0, commit: efdaa85bcfa7b0d8aab35bfff6c5b6735ada0985, dirty: true, source_sha256: 0e0c900a032348a0bea3694f9266a0b2d294b40def5f0cb6ba63319d5a2be95a}
+    code: {version: 0.1.0, commit: 3fa34606251c33bc416db49ad0835e34dd5ed628, dirty: true, source_sha256: 45c567aec37f2b083932c511bde3e7bb6db9526869cfa2161271d38d97d1cb5e}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_round.reference.jsonl
-    rows_sha256: 6c3ca7049ebc52f914590d70f3ae73dffb532a86991923222201b8c77c5b46dc
+    rows_sha256: 0a1e6549902fcd0756603dec512f40e0f44bfad49592b2e345570d84747dc8c0
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

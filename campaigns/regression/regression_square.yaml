@@ -19,15 +19,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_square
-    date: '2026-12-21T21:57:57+00:00'
+    date: '2026-12-21T22:11:39+00:00'
     trials: 6
     seed: 103
     campaign_hash: 496ce7df320d9f103fb9999541603a2719806733facfbf44998d3420371e75f8
-    code: {version: 0.1.0, commit: efdaa85bcfa7b0d8aab35bfff6c5b6735ada0985, dirty: true, source_sha256: 0e0c900a032348a0bea3694f9266a0b2d294b40def5f0cb6ba63319d5a2be95a}
+    code: {version: 0.1.0, commit: 3fa34606251c33bc416db49ad0835e34dd5ed628, dirty: true, source_sha256: 45c567aec37f2b083932c511bde3e7bb6db9526869cfa2161271d38d97d1cb5e}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_square.reference.jsonl
-    rows_sha256: 8d4c836137bc28185fbc6b96faae22ae030d5a8f15fa2d6dfd4bda7286bfe102
+    rows_sha256: 7d9593f6e28f7ec8eb9b51a91510239ce742f06d9c520477abdff358eb860d9d
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC
