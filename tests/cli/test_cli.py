@@ -221,6 +221,32 @@ def test_ctrl_c_during_start_up_is_a_clean_exit(write_campaign, tmp_path: Path) 
         assert process.returncode in (130, -signal.SIGINT), (process.returncode, stderr)
 
 
+SWALLOWED_INTERRUPT = """
+import time, weakref
+from pih.cli import install_interrupt_handling, interrupted
+install_interrupt_handling()
+class Held: pass
+def raise_interrupt(_): raise KeyboardInterrupt  # as the handler does when SIGINT lands in a weakref callback
+held = Held()
+reference = weakref.ref(held, raise_interrupt)
+try:
+    del held  # Python can only print what the callback raises ("Exception ignored in ...")
+    for _ in range(2000):
+        time.sleep(0.001)
+    print("lost")
+except KeyboardInterrupt:
+    print("delivered", interrupted())
+"""
+
+
+def test_an_interrupt_raised_inside_a_callback_is_delivered_again_not_lost() -> None:
+    """importlib's module-lock clean-up is a weakref callback: a Ctrl-C landing there must still stop pih."""
+    done = subprocess.run([sys.executable, "-c", SWALLOWED_INTERRUPT], capture_output=True, text=True,
+                          timeout=60, cwd=REPO)  # fmt: skip
+    assert done.stdout.strip() == "delivered True", (done.stdout, done.stderr)
+    assert "Traceback" not in done.stderr and "Exception ignored" not in done.stderr, done.stderr
+
+
 SQUARE = {
     "scenario": "keyed_60mm_square",
     "strategies": ["square_blind"],
