@@ -11,6 +11,7 @@ A missing model is collected as a warning instead when the caller asks (`pih val
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import asdict
 from pathlib import Path
 from typing import Any, TypeVar
@@ -59,12 +60,18 @@ def load_spec(
     configs: Path | None = None,
     models: Path | None = None,
     warnings: list[MissingModel] | None = None,
+    edit: Callable[[dict[str, Any]], None] | None = None,
     **overrides: Any,
 ) -> SpecModel:
-    """Any spec with a `scenario:` (a campaign, a training set-up), fragments expanded and plugins checked."""
+    """Any spec with a `scenario:` (a campaign, a training set-up), fragments expanded and plugins checked; the
+    top-level keys in `overrides` replaced, then `edit` given the document's data to change in place (a derived
+    campaign: `pih sensitivity`)."""
     path = Path(path)
     project = project_of(path, configs=configs, models=models)
-    return _Checker(load_document(path, project, **overrides), project, warnings).check(model)
+    document = load_document(path, project, **overrides)
+    if edit is not None:
+        edit(document.data)
+    return _Checker(document, project, warnings).check(model)
 
 
 def training_kind(path: str | Path) -> str:

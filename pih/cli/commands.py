@@ -8,11 +8,13 @@ import typer
 import typer.core
 
 import pih
-from pih.cli import bench, check, compare, listing, report, reproduce, run, schema, train, validate
+from pih.cli import bench, check, compare, listing, report, reproduce, run, schema, sensitivity, train, validate
 from pih.cli.common import ClickStyleCommand
 
 # `pih --help` lists the commands in the order a user meets them: run, look at, check, then the tools around.
-WORKFLOW = ("run", "reproduce", "report", "check", "compare", "validate", "list", "train", "bench", "schema")
+WORKFLOW = (
+    "run", "reproduce", "report", "check", "compare", "sensitivity", "validate", "list", "train", "bench", "schema"
+)  # fmt: skip
 
 
 class WorkflowGroup(typer.core.TyperGroup):
@@ -54,6 +56,9 @@ app.add_typer(run.app, name="run", short_help="Run a campaign, or replay one tri
 app.command(
     "reproduce", short_help="Reproduce a paper: train, run its campaigns, compare each headline.", cls=ClickStyleCommand
 )(reproduce.reproduce)
+app.command(
+    "sensitivity", short_help="Screen what a campaign's results hinge on (Morris, SALib).", cls=ClickStyleCommand
+)(sensitivity.sensitivity)
 app.command(
     "report", short_help="Rebuild summary.csv, report.md and figures of a run directory.", cls=ClickStyleCommand
 )(report.report)

@@ -22,10 +22,14 @@ from pih.cli.common import (
 )
 
 if TYPE_CHECKING:
+    from pih.cli.sensitivity import ScreeningPlan
     from pih.config import CampaignSpec
     from pih.config.project import Project
     from pih.report.paper_report import Timing
     from pih.store import RunDirectory
+
+
+SCREENINGS = "sensitivity"  # DIR/<paper>/sensitivity/<campaign>/: a campaign's screening (`--sensitivity`)
 
 
 @dataclass
@@ -63,6 +67,14 @@ def reproduce(
     dry_run: Annotated[
         bool, typer.Option("--dry-run", help="Say what would be trained and run (and what is done), run nothing.")
     ] = False,
+    sensitivity: Annotated[
+        bool,
+        typer.Option(
+            "--sensitivity",
+            help="Also screen what each campaign with a configs/sensitivity/<campaign>.yaml hinges on (as pih "
+            "sensitivity), into DIR/<paper>/sensitivity/; the report then says it per headline.",
+        ),
+    ] = False,
     configs: ConfigsOption = None,
     models: ModelsOption = None,
 ) -> None:
@@ -93,8 +105,12 @@ def reproduce(
         steps = _steps(paper.campaigns, root / paper.paper, trials=trials, configs=configs)
         _refuse_unresumed(steps, resume=resume)
         trainings = _trainings_needed(steps, project, trials=trials, configs=configs, models=models)
+        screenings = _screening_plans(steps, root / paper.paper, trials=trials, configs=configs,
+                                      models=models) if sensitivity else []  # fmt: skip
         if dry_run:
             _say_plan(paper.paper, steps, trainings, trials, configs, models)
+            for plan in screenings:
+                typer.echo(f"paper {paper.paper}: would screen {plan.describe()}")
             continue
         started = time.perf_counter()
         trained: list[tuple[str, float]] = []
@@ -108,6 +124,9 @@ def reproduce(
         workers = jobs or default_jobs()
         _run_steps(paper.paper, steps, jobs=workers, executor=executor, address=address, configs=configs,
                    models=models)  # fmt: skip
+        for plan in screenings:
+            typer.echo(f"paper {paper.paper}: screening {plan.describe()}", err=True)
+            _screen(plan, jobs=workers, executor=executor, address=address)
         timing = Timing(time.perf_counter() - started, trained,
                         [(s.name, s.seconds) for s in steps], workers, executor or "process")  # fmt: skip
         report = _write_report(paper.title, paper.paper, steps, root / paper.paper, trials, timing)
@@ -275,5 +294,40 @@ def _write_report(title: str, paper: str, steps: list[Step], folder: Path, trial
         built = build_report(step.run_dir)
         runs.append((step.name, step.run_dir.path, built.view, built.markdown))
     target = folder / "report.md"
-    write_atomically(target, paper_report(title, paper, runs, target, trials, timing))
+    write_atomically(target, paper_report(title, paper, runs, target, trials, timing, _screenings(steps, folder)))
     return target
+
+
+def _screening_plans(steps: list[Step], folder: Path, *, trials: int | None, configs: Path | None,
+                     models: Path | None) -> list[ScreeningPlan]:  # fmt: skip
+    """A screening for each campaign of the paper that has a factors file, into DIR/<paper>/sensitivity/."""
+    from pih.cli.sensitivity import plan_screening
+    from pih.config.sensitivity import default_factors_file
+
+    plans = []
+    for step in steps:
+        factors = default_factors_file(step.path, step.name, configs=configs)
+        if factors.is_file():
+            plans.append(plan_screening(step.path, factors=factors, out=folder / SCREENINGS / step.name,
+                                        configs=configs, models=models, trials=trials))  # fmt: skip
+    return plans
+
+
+def _screen(plan: ScreeningPlan, *, jobs: int, executor: str | None, address: str | None) -> None:
+    """Run a screening, or finish one a stopped reproduction left (a finished one is screened again: cheap)."""
+    from pih.cli.sensitivity import run_screening
+
+    run_screening(plan, jobs=jobs, executor=executor, address=address, resume=plan.run_dir.exists())
+
+
+def _screenings(steps: list[Step], folder: Path) -> list[tuple[str, Path, dict[str, Any]]]:
+    """The screenings of the paper's campaigns found in DIR/<paper>/sensitivity/ (`--sensitivity`, or a
+    `pih sensitivity --out` there), in the paper's order."""
+    import json
+
+    found = []
+    for step in steps:
+        data = folder / SCREENINGS / step.name / "sensitivity.json"
+        if data.is_file():
+            found.append((step.name, data.with_suffix(".md"), json.loads(data.read_text())))
+    return found

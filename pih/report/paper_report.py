@@ -172,15 +172,19 @@ class Timing:
 
 
 def paper_report(title: str, paper: str, runs: list[tuple[str, Path, RunView, str]], out: Path,
-                 trials: int | None, timing: Timing | None = None) -> str:  # fmt: skip
+                 trials: int | None, timing: Timing | None = None,
+                 screenings: list[tuple[str, Path, dict[str, Any]]] | None = None) -> str:  # fmt: skip
     """report.md of a paper's reproduction: its headline comparisons, each campaign's run linked, then each
     campaign's own report (its tables beside the paper's and its figures), headings one level down and links
-    made relative to the paper's report. `runs`: (name, run directory, view, that run's report.md text)."""
+    made relative to the paper's report. `runs`: (name, run directory, view, that run's report.md text);
+    `screenings`: (campaign, its sensitivity.md, that screening's sensitivity.json) where one was run."""
     found = [c for name, _, view, _ in runs for c in comparisons(name, view)]
     size = (f"- **Not the paper's size:** every campaign ran {trials} trials (`--trials {trials}`); the verdicts "
             "are of that many.") if trials else "- every campaign at the size its file gives (the paper's)"  # fmt: skip
     lines: list[Any] = [f"# Paper {paper}: {title}", "", size, ""]
     lines += [comparison_table(found) if found else "No campaign of this paper gives a paper figure to compare.", ""]
+    if screenings:
+        lines += hinge_lines(screenings, out)
     if timing is not None:
         lines += ["## Time", "", *timing.lines(), ""]
     lines += ["## Campaigns", ""]
@@ -192,6 +196,22 @@ def paper_report(title: str, paper: str, runs: list[tuple[str, Path, RunView, st
     for _, path, _, markdown in runs:
         lines += ["", nested_report(markdown, Path(os.path.relpath(path, out.parent)))]
     return markdown_text(lines)
+
+
+def hinge_lines(screenings: list[tuple[str, Path, dict[str, Any]]], out: Path) -> list[str]:
+    """ "What these results hinge on": per screened campaign, each headline's most influential factor, pih's value,
+    the paper's, and where a linear fit over the screening reaches the paper's (`pih sensitivity`)."""
+    lines = ["## What these results hinge on", ""]
+    for campaign, markdown, data in screenings:
+        method = data.get("method", {})
+        relative = Path(os.path.relpath(markdown, out.parent)).as_posix()
+        lines += [f"`{campaign}`, a Morris screening of {len(data.get('factors', []))} factors "
+                  f"({method.get('trajectories')} trajectories, {method.get('trials')} starts a point; "
+                  f"[sensitivity.md]({relative})):", ""]  # fmt: skip
+        for metric, found in data.get("metrics", {}).items():
+            lines.append(f"- **{metric}** {found.get('hinges', '')}. {found.get('standing', '')}")
+        lines.append("")
+    return lines
 
 
 _LINK = re.compile(r"\]\((?!https?:|#|/)([^)\s]+)\)")

@@ -317,7 +317,19 @@ def test_validate_takes_a_shipped_campaigns_name_and_warns_once_per_missing_mode
 def test_the_top_level_help_lists_commands_in_the_order_a_user_meets_them() -> None:
     lines = runner.invoke(app, ["--help"]).stdout.split("Commands:")[1].splitlines()
     names = [line.split()[0] for line in lines if line.startswith("  ") and not line.startswith("   ")]
-    assert names == ["run", "reproduce", "report", "check", "compare", "validate", "list", "train", "bench", "schema"]
+    assert names == [
+        "run",
+        "reproduce",
+        "report",
+        "check",
+        "compare",
+        "sensitivity",
+        "validate",
+        "list",
+        "train",
+        "bench",
+        "schema",
+    ]
 
 
 def test_help_texts_say_what_their_options_are_about() -> None:

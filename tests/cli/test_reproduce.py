@@ -144,3 +144,25 @@ def test_bench_all_predicts_each_campaigns_cost_and_names_what_it_cannot(project
     assert lines[-1].startswith("all papers: ") and not (project / "results").exists()  # a prediction writes nothing
     refused = CliRunner().invoke(app, ["bench", "--all", "quickstart"])
     assert refused.exit_code == 2 and "--all predicts every paper's campaigns" in refused.output
+
+
+@pytest.mark.slow  # 16 spiral trials: a screening of 2 trajectories and the campaign at 2 trials
+def test_with_sensitivity_the_papers_report_says_what_each_headline_hinges_on(project: Path) -> None:
+    paper = project / "configs" / "papers" / "t1.yaml"
+    paper.write_text(yaml.safe_dump({"paper": "t1", "title": "a test paper", "campaigns": ["small_spiral"]}))
+    factors = {"trials": 5, "trajectories": 2, "seed": 1,
+               "factors": [{"key": "scenario.geometry.friction", "low": 0.2, "high": 0.5, "reason": "r"},
+                           {"key": "params.press_n", "low": 5.0, "high": 15.0, "reason": "r"}]}  # fmt: skip
+    (project / "configs" / "sensitivity" / "small_spiral.yaml").write_text(yaml.safe_dump(factors))
+    plan = CliRunner().invoke(app, ["reproduce", "t1", "--sensitivity", "--dry-run", "--out", "out", "--trials", "2"])
+    assert plan.exit_code == 0, plan.output
+    assert "would screen small_spiral: 2 factors, 6 points" in plan.output
+    assert "x 2 starts: 14 trial rows" in plan.output
+    ran = CliRunner().invoke(app, ["reproduce", "t1", "--sensitivity", "--out", "out", "--trials", "2", "--jobs", "2"])
+    assert ran.exit_code == 0, ran.output
+    screened = project / "out" / "t1" / "sensitivity" / "small_spiral"
+    assert (screened / "sensitivity.md").is_file() and (screened / "run" / "trials.jsonl").is_file()
+    text = (project / "out" / "t1" / "report.md").read_text()
+    assert "## What these results hinge on" in text
+    assert "[sensitivity.md](sensitivity/small_spiral/sensitivity.md)" in text
+    assert "- **Archimedes spiral: mean time of successes (s)** " in text and "The paper's: 228." in text
