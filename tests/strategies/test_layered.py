@@ -140,6 +140,14 @@ def test_one_trial_of_each_stage_succeeds_with_its_fields(campaign: str, label: 
         assert key in row, key
     assert row["joint_power_total_w"] == pytest.approx(row["joint_power_task_w"] + row["joint_power_assist_w"])
     assert row["joint_power_total_w"] > 0 and row["torque_saturated_s"] == 0.0
+    definitions = row["joint_power_by_definition_w"]
+    for arm in ("task", "assist", "total"):  # the definitions' inequalities, each exact
+        assert definitions["abs_sum"][arm] == pytest.approx(row[f"joint_power_{arm}_w"], rel=1e-12)
+        for removed in ("", "_bias_removed"):
+            abs_sum = definitions[f"abs_sum{removed}"][arm]
+            assert definitions[f"net{removed}"][arm] <= abs_sum * (1 + 1e-12)  # |Σ p_i| ≤ Σ |p_i|
+            assert definitions[f"positive{removed}"][arm] <= abs_sum * (1 + 1e-12)  # max(p, 0) ≤ |p|
+            assert abs_sum <= definitions[f"rms_product{removed}"][arm] * (1 + 1e-12)  # Cauchy-Schwarz, per joint
     assert row["fell_in_at_start"] is False  # 1.5 mm off: it touched down and searched
     # the last detection was at a bore's edge (the ring's, or the coil's when there is a D-phase)
     assert 0.5 < row["detected_offset_mm"] <= 1.1

@@ -16,6 +16,7 @@ from pih.report.figure_file import FigureFile
 from pih.report.figures import trace_subject
 from pih.report.frames import ok_rows
 from pih.report.papers.layered_figures import paths_figure, rms_joints_figure
+from pih.report.papers.layered_power import power_definitions_blocks
 from pih.report.papers.layered_tables import (
     NONE_MODE,
     arm_mode,
@@ -75,6 +76,7 @@ class LayeredSection(PaperSection):
             lines += ["", table_i(p_arms, strategies)]
         for uni, bi in uni_bi_pairs(view, groups):
             lines += ["", *power_change_blocks(uni, bi, reference)]
+            lines += ["", *definitions] if (definitions := power_definitions_blocks(uni, bi, reference)) else []
         if d_arms := arms_in_phase(groups, "d_mode"):
             radii = {label: success_radius_mm(view, label) for label, _ in d_arms}
             lines += ["", table_ii(d_arms, radii, strategies)]

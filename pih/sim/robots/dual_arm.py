@@ -146,6 +146,8 @@ class DualArm(Robot):
         self._null = np.zeros((2, 6))
         self._power_step = np.zeros(2 * panda.JOINTS)
         self._speed_step = np.zeros(2 * panda.JOINTS)
+        self._torques = np.zeros((2, 2 * panda.JOINTS))  # rows: τ as applied, τ less the bias (gravity, Coriolis)
+        self._products = np.zeros((2, 2 * panda.JOINTS))
         self._tau_posture = np.zeros(nv)
         # commands, per arm (rows: task, assist)
         self._target_pos = np.zeros((2, 3))
@@ -351,7 +353,29 @@ class DualArm(Robot):
             "torque_saturated_s": self._saturated_steps * self.dt,
             "detected_at_s": self._detected_at_s,
             "detected_offset_mm": None if self._detected_offset_m is None else self._detected_offset_m / MM,
+            "joint_power_by_definition_w": self._power_definitions() if searched else None,
         }
+
+    def _power_definitions(self) -> dict[str, dict[str, float]]:
+        """Joint power over the search by every definition the paper's figure could have used (it states none),
+        per arm and in total: `abs_sum` mean Σ_i |τ_i q̇_i| (the headline `joint_power_*_w`), `net` mean |Σ_i τ_i q̇_i|,
+        `positive` mean Σ_i max(τ_i q̇_i, 0) (mechanical power only, none regenerated), `rms_product` Σ_i RMS τ_i ·
+        RMS q̇_i (Fig. 6's two quantities); each again `_bias_removed`, with the controller's bias torque (gravity
+        and the Coriolis terms, which the arms' slow motion makes negligible) taken out of τ."""
+        n = self._search_steps
+        velocity = np.sqrt(self._qd2_sum / n)
+        per_joint = {
+            "abs_sum": self._search_power_sum / n,
+            "positive": self._positive_sum[0] / n,
+            "rms_product": np.sqrt(self._tau2_sum / n) * velocity,
+            "abs_sum_bias_removed": self._unbiased_abs_sum / n,
+            "positive_bias_removed": self._positive_sum[1] / n,
+            "rms_product_bias_removed": np.sqrt(self._unbiased_tau2_sum / n) * velocity,
+        }
+        found = {name: _per_arm(values.reshape(2, -1).sum(axis=1)) for name, values in per_joint.items()}
+        found["net"] = _per_arm(self._net_sum[0] / n)
+        found["net_bias_removed"] = _per_arm(self._net_sum[1] / n)
+        return {name: found[name] for name in sorted(found)}
 
     def _reset_measurements(self) -> None:
         """Zero the per-joint sums (one term a step; the step is constant, so means are sums over counts)."""
@@ -360,6 +384,11 @@ class DualArm(Robot):
         self._search_power_sum = np.zeros(joints)  # the same over the search
         self._tau2_sum = np.zeros(joints)  # Σ τ² and Σ q̇² per joint, over the search
         self._qd2_sum = np.zeros(joints)
+        # the other definitions of joint power, over the search; rows: τ as applied, τ less the bias torque
+        self._net_sum = np.zeros((2, 2))  # Σ_t |Σ_i τ_i q̇_i| per arm
+        self._positive_sum = np.zeros((2, joints))  # Σ_t max(τ_i q̇_i, 0) per joint
+        self._unbiased_abs_sum = np.zeros(joints)  # Σ_t |(τ_i - b_i) q̇_i| per joint
+        self._unbiased_tau2_sum = np.zeros(joints)  # Σ_t (τ_i - b_i)² per joint
         self._steps = self._search_steps = self._saturated_steps = 0
 
     # ------------------------------------------------------------------ the control law
@@ -415,11 +444,11 @@ class DualArm(Robot):
         applied = np.maximum(np.minimum(tau, self._limits, out=self._tau), self._low, out=self._tau)
         d.ctrl[self._actuators] = applied
         if self._rig.armed:
-            self._measure(applied, qd, saturated=bool((applied != tau).any()))
+            self._measure(applied, qd, d.qfrc_bias[self._dofs], saturated=bool((applied != tau).any()))
 
-    def _measure(self, tau: np.ndarray, qd: np.ndarray, *, saturated: bool) -> None:
-        """Accumulate one step of joint power (and, while searching, squared torque and velocity); stop on a
-        joint over its speed limit."""
+    def _measure(self, tau: np.ndarray, qd: np.ndarray, bias: np.ndarray, *, saturated: bool) -> None:
+        """Accumulate one step of joint power (and, while searching, squared torque and velocity and the other
+        definitions' sums, each also with the bias torque taken out); stop on a joint over its speed limit."""
         power = np.multiply(tau, qd, out=self._power_step)
         np.abs(power, out=power)
         self._power_sum += power
@@ -430,6 +459,14 @@ class DualArm(Robot):
             self._tau2_sum += tau * tau
             self._qd2_sum += qd * qd
             self._search_steps += 1
+            torques, products = self._torques, self._products
+            torques[0] = tau
+            np.subtract(tau, bias, out=torques[1])
+            np.multiply(torques, qd, out=products)
+            self._net_sum += np.abs(products.reshape(2, 2, -1).sum(axis=2))
+            self._positive_sum += np.maximum(products, 0.0)
+            self._unbiased_abs_sum += np.abs(products[1])
+            self._unbiased_tau2_sum += torques[1] * torques[1]
         if np.greater(np.abs(qd, out=self._speed_step), self._speed_limits).any():
             joint = int(np.argmax(np.abs(qd) / self._speed_limits))
             raise SafetyStop(
@@ -443,3 +480,7 @@ class DualArm(Robot):
         power = np.abs(self._tau * qd)
         return [*d.site_xpos[self._sites].reshape(6), power[:7].sum(), power[7:].sum(), *self._tau[:7], *qd[:7],
                 *self._tau[7:], *qd[7:]]  # fmt: skip
+
+
+def _per_arm(values: np.ndarray) -> dict[str, float]:
+    return {"task": float(values[0]), "assist": float(values[1]), "total": float(values.sum())}

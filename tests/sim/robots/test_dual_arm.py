@@ -175,11 +175,12 @@ def test_joint_power_and_rms_arithmetic_on_constant_torques_and_speeds() -> None
     robot._searching = True  # as inside `search`: the paper's figures are the search's
     tau = np.array([10.0, -20.0, 5.0, -3.0, 1.0, -2.0, 0.5, -4.0, 8.0, 0.0, 2.0, -1.5, 0.25, 3.0])
     qd = np.array([0.1, 0.2, -0.3, 0.4, -0.5, 0.6, -0.7, 0.05, -0.1, 0.9, 0.0, 0.2, -0.3, 0.4])
+    bias = tau / 2  # what gravity would hold: the bias-removed definitions then see τ/2
     steps = 250
     for _ in range(steps):
-        robot._measure(tau, qd, saturated=False)
+        robot._measure(tau, qd, bias, saturated=False)
     for _ in range(steps):
-        robot._measure(tau, qd, saturated=True)
+        robot._measure(tau, qd, bias, saturated=True)
     got = robot.measurements()
     # Σ_i |τ_i q̇_i| per arm, constant, so its mean is itself; RMS of a constant is its magnitude
     power_task = float(np.abs(tau[:7] * qd[:7]).sum())  # 1 + 4 + 1.5 + 1.2 + 0.5 + 1.2 + 0.35 = 9.75 W
@@ -197,6 +198,15 @@ def test_joint_power_and_rms_arithmetic_on_constant_torques_and_speeds() -> None
     assert got["search_s"] == pytest.approx(2 * steps * rig.dt, rel=rel)
     assert got["trial_joint_power_total_w"] == pytest.approx(power_task + power_assist, rel=rel)
     assert got["detected_at_s"] is None and got["detected_offset_mm"] is None
+    # the other definitions, by hand: the task arm's τ_i q̇_i are 1, -4, -1.5, -1.2, -0.5, -1.2, -0.35
+    definitions = got["joint_power_by_definition_w"]
+    assert definitions["net"]["task"] == pytest.approx(7.75, rel=rel)  # |Σ τ_i q̇_i|
+    assert definitions["positive"]["task"] == pytest.approx(1.0, rel=rel)  # only joint 1 puts power in
+    assert definitions["rms_product"]["task"] == pytest.approx(9.75, rel=rel)  # constants: Σ |τ_i| |q̇_i|
+    assert definitions["abs_sum"]["total"] == pytest.approx(power_task + power_assist, rel=rel)
+    for name in ("abs_sum", "net", "positive", "rms_product"):  # τ less the bias is τ/2: half of each
+        for arm in ("task", "assist", "total"):
+            assert definitions[f"{name}_bias_removed"][arm] == pytest.approx(definitions[name][arm] / 2, rel=rel)
 
 
 def test_measurements_after_a_real_hold_are_finite_and_add_up() -> None:
@@ -229,12 +239,12 @@ def test_joint_speed_over_the_panda_limit_is_a_safety_stop(joint: int) -> None:
     tau = np.zeros(14)
     at_limit = np.zeros(14)
     at_limit[joint] = limits[joint]
-    robot._measure(tau, at_limit, saturated=False)  # exactly at the datasheet limit is allowed
+    robot._measure(tau, at_limit, np.zeros_like(tau), saturated=False)  # exactly at the datasheet limit is allowed
     too_fast = np.zeros(14)
     too_fast[joint] = -1.01 * limits[joint]
     arm = "task" if joint < 7 else "assist"
     with pytest.raises(SafetyStop, match=rf"{arm} arm joint {joint % 7 + 1} "):
-        robot._measure(tau, too_fast, saturated=False)
+        robot._measure(tau, too_fast, np.zeros_like(tau), saturated=False)
 
 
 # ------------------------------------------------------------------------------------------------------ effective mass
