@@ -178,6 +178,21 @@ def test_layered_campaigns_run_end_to_end_at_two_trials(tmp_path, name: str, lab
     assert "fig6-rms-joints.png" in names and {f"fig7-paths-{label}.png" for label in labels} <= names
 
 
+def test_layered_controller_error_runs_every_imperfection_at_one_trial(tmp_path) -> None:
+    out = tmp_path / "run"
+    path = REPO / "campaigns" / "layered_controller_error.yaml"
+    with checking_figures(strict=True):
+        result = CliRunner().invoke(app, ["run", "campaign", str(path), "--trials", "1", "--out", str(out),
+                                          "--jobs", "2"])  # fmt: skip
+    assert result.exit_code == 0, result.output
+    rows = pd.read_json(out / "trials.jsonl", lines=True)
+    assert len(rows) == 20 and rows["status"].eq("ok").all() and rows["finite"].all()
+    assert set(rows["variant"]) == {"ideal", "friction", "friction 25 %", "gravity high 10 %", "gravity low 10 %",
+                                    "payload heavy 10 %", "payload light 10 %", "delay 1 ms", "assist late 1 ms",
+                                    "assist late 5 ms"}  # fmt: skip
+    assert "### Table II (paper 002)" in (out / "report.md").read_text()
+
+
 def test_huang_square_runs_end_to_end_at_one_trial(tmp_path, tiny_segnet) -> None:
     if tiny_segnet is None:
         pytest.skip("the vision extra is not installed")

@@ -2,4 +2,4 @@
 # `pih reproduce 002` runs.
 paper: "002"
 title: "Layered peg-in-hole on two torque-controlled arms: the bi-spiral search and the asynchronous D-phase (Lee et al.)"
-campaigns: [layered_p_phase, layered_d_phase, layered_full]
+campaigns: [layered_p_phase, layered_d_phase, layered_full, layered_controller_error]

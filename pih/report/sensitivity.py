@@ -161,6 +161,8 @@ def standing_sentence(screening: Screening, trials: int) -> str:
     if screening.paper is None:
         return line
     line += f" The paper's: {_number(screening.paper)}."
+    if screening.undefined:
+        return line
     if screening.default_ci and screening.default_ci[0] <= screening.paper <= screening.default_ci[1]:
         return line + " It lies inside pih's interval: nothing to reach."
     if screening.reach is None:

@@ -21,6 +21,15 @@ estimates it from its joint torque sensors and its model, J⁺ᵀ(τ_measured - 
 E is world-aligned in the plane: the parts' frames have z up, so E_z (down) is -z, and E_x-E_y is the world
 x-y plane. A strategy commands positions of the held parts in that plane, the axial force of the task arm,
 and the assist arm's compliance; the robot measures joint power for the row.
+
+A real two-arm cell is not this ideal; each of its imperfections is a parameter, zero by default (the ideal
+world), set by a campaign variant with its source: `uncompensated_friction` (the share of Gaz et al.'s
+identified joint friction, `panda.friction_torque`, the law does not compensate: each motor's torque less it
+reaches the joint), `gravity_model_error` (the law's gravity and Coriolis torque is the plant's × (1 + e), as
+from masses misestimated by e), `payload_mass_error` (the law takes each held part, the peg and the ring, for
+(1 + e) times its mass), `control_delay_steps` (each torque reaches the joints that many 1 ms periods
+after it was computed) and `assist_latency_s` (the assist arm's controller starts each commanded path that much
+later than the task arm's: two controllers that are not synchronised).
 """
 
 from __future__ import annotations
@@ -32,9 +41,10 @@ from typing import Annotated, Any
 
 import mujoco
 import numpy as np
-from pydantic import PositiveFloat
+from pydantic import Field, PositiveFloat
 
 from pih.config import AsTuple
+from pih.config.base import added_key
 from pih.sim.effective_mass import belt_effective_mass, translational_inverse_inertia
 from pih.sim.rig import Rig, SafetyStop
 from pih.sim.robots import Robot, RobotParams, panda
@@ -92,6 +102,12 @@ class DualArmParams(RobotParams):
     press_ramp_s: PositiveFloat = 0.2
     task_posture_rad: Posture = (0.0, 0.3, 0.0, -2.2, 0.0, 2.5, 0.0)
     assist_posture_rad: Posture = (0.0, 0.3, 0.0, -2.2, 0.0, 2.5, 0.0)
+    # imperfections of a real cell (module docstring), left out of the dump at zero so ideal campaigns keep hashes
+    uncompensated_friction: Annotated[float, Field(ge=0.0, le=2.0)] = added_key(0.0)
+    gravity_model_error: Annotated[float, Field(ge=-0.5, le=0.5)] = added_key(0.0)
+    payload_mass_error: Annotated[float, Field(ge=-0.5, le=0.5)] = added_key(0.0)
+    control_delay_steps: Annotated[int, Field(ge=0, le=20)] = added_key(0)
+    assist_latency_s: Annotated[float, Field(ge=0.0, le=0.1)] = added_key(0.0)
 
 
 class DualArm(Robot):
@@ -147,6 +163,16 @@ class DualArm(Robot):
         self._power_step = np.zeros(2 * panda.JOINTS)
         self._speed_step = np.zeros(2 * panda.JOINTS)
         self._torques = np.zeros((2, 2 * panda.JOINTS))  # rows: τ as applied, τ less the bias (gravity, Coriolis)
+        self._bias_gain = 1.0 + params.gravity_model_error
+        # the held parts' bodies, and the weight the law misestimates on each (N: e · m g)
+        self._part_bodies = [int(m.site_bodyid[m.site(layout.held_sites[arm]).id]) for arm in ARMS]
+        self._payload_error_n = [params.payload_mass_error * float(m.body_mass[b]) * -float(m.opt.gravity[2])
+                                 for b in self._part_bodies]  # fmt: skip
+        self._part_jac = np.zeros((3, m.nv))
+        self._computed = np.zeros(2 * panda.JOINTS)  # the law's torque this period (saturated)
+        self._delayed = np.zeros((params.control_delay_steps, 2 * panda.JOINTS))  # torques on their way, oldest first
+        self._delay_primed = False
+        self._latency_steps = round(params.assist_latency_s / self.dt)
         self._products = np.zeros((2, 2 * panda.JOINTS))
         self._tau_posture = np.zeros(nv)
         # commands, per arm (rows: task, assist)
@@ -273,8 +299,10 @@ class DualArm(Robot):
         The detection's time, and the true offset of the peg from `hole`'s axis at that moment, are recorded
         for the row (ground truth for the failure analysis; the strategy never sees it).
         """
-        steps = max(len(path) for path in paths.values())
-        plans = [(ARMS.index(arm), *self._plan(ARMS.index(arm), path, steps)) for arm, path in paths.items()]
+        late = {ASSIST: self._latency_steps}  # the assist arm's controller starts the path later
+        steps = max(len(path) + late.get(arm, 0) for arm, path in paths.items())
+        plans = [(ARMS.index(arm), *self._plan(ARMS.index(arm), path, steps, late.get(arm, 0)))
+                 for arm, path in paths.items()]  # fmt: skip
         target_pos, target_vel, step = self._target_pos, self._target_vel, self._rig.step
         threshold_sq = threshold_n * threshold_n
         detected = False
@@ -297,14 +325,16 @@ class DualArm(Robot):
             self._detected_offset_m = math.hypot(*self._rig.goal.offsets()[hole])
         return detected
 
-    def _plan(self, row: int, path: np.ndarray, steps: int) -> tuple[np.ndarray, np.ndarray]:
-        """A path's absolute targets and velocity feed-forward, one per step for `steps` steps (the last point
-        held, at rest, past its end)."""
+    def _plan(self, row: int, path: np.ndarray, steps: int, late: int = 0) -> tuple[np.ndarray, np.ndarray]:
+        """A path's absolute targets and velocity feed-forward, one per step for `steps` steps, begun `late` steps
+        after the call (its start held till then) and its last point held, at rest, past its end."""
         targets = np.empty((steps, 2))
-        targets[: len(path)] = self._target_pos[row, :2] + path
-        targets[len(path) :] = targets[len(path) - 1]
+        end = late + len(path)
+        targets[:late] = self._target_pos[row, :2] + path[0]
+        targets[late:end] = self._target_pos[row, :2] + path
+        targets[end:] = targets[end - 1]
         velocities = np.zeros((steps, 2))
-        velocities[1 : len(path)] = np.diff(path, axis=0) / self.dt
+        velocities[late + 1 : end] = np.diff(path, axis=0) / self.dt
         return targets, velocities
 
     def depth(self) -> float:
@@ -440,11 +470,31 @@ class DualArm(Robot):
         axial = -(self._axial_force + self._axial_damping * velocity[:, _AXIAL])
         force[:, _AXIAL] += self._force_mode * (axial - force[:, _AXIAL])
         force -= null
-        tau = (self._jac_flat.T @ force.reshape(12) + posture + d.qfrc_bias)[self._dofs]
-        applied = np.maximum(np.minimum(tau, self._limits, out=self._tau), self._low, out=self._tau)
-        d.ctrl[self._actuators] = applied
+        bias = d.qfrc_bias if self._bias_gain == 1.0 else self._bias_gain * d.qfrc_bias
+        if self.params.payload_mass_error:  # the torque that would hold each part's misestimated weight
+            bias = bias.copy()
+            for body, weight in zip(self._part_bodies, self._payload_error_n, strict=True):
+                mujoco.mj_jacBodyCom(m, d, self._part_jac, None, body)
+                bias += weight * self._part_jac[2]
+        tau = (self._jac_flat.T @ force.reshape(12) + posture + bias)[self._dofs]
+        computed = np.maximum(np.minimum(tau, self._limits, out=self._computed), self._low, out=self._computed)
+        saturated = bool((computed != tau).any())
+        if len(self._delayed):  # the torque computed now reaches the joints control_delay_steps periods later
+            if not self._delay_primed:  # as if the loop had been running: the first torques are the first computed
+                self._delayed[:] = computed
+                self._delay_primed = True
+            self._tau[:] = self._delayed[0]
+            self._delayed[:-1] = self._delayed[1:]
+            self._delayed[-1] = computed
+        else:
+            self._tau[:] = computed
+        applied = self._tau
+        if self.params.uncompensated_friction:  # what each motor spends on friction does not reach the joint
+            d.ctrl[self._actuators] = applied - self.params.uncompensated_friction * panda.friction_torque(qd)
+        else:
+            d.ctrl[self._actuators] = applied
         if self._rig.armed:
-            self._measure(applied, qd, d.qfrc_bias[self._dofs], saturated=bool((applied != tau).any()))
+            self._measure(applied, qd, d.qfrc_bias[self._dofs], saturated=saturated)
 
     def _measure(self, tau: np.ndarray, qd: np.ndarray, bias: np.ndarray, *, saturated: bool) -> None:
         """Accumulate one step of joint power (and, while searching, squared torque and velocity and the other

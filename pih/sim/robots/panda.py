@@ -34,6 +34,21 @@ _DH = (
     (0.088, 0.0, math.pi / 2),
 )
 _FLANGE_DH = (0.0, 0.107, 0.0)
+# Gaz et al. 2019, joints 1-7: the identified friction τ_f(q̇) = φ1/(1+exp(-φ2(q̇+φ3))) - φ1/(1+exp(-φ2 φ3)) (N·m),
+# as the authors publish it (github.com/marcocognetti/FrankaEmikaPandaDynModel, franka_model.h)
+FRICTION_PHI1 = (0.54615, 0.87224, 0.64068, 1.2794, 0.83904, 0.30301, 0.56489)
+FRICTION_PHI2 = (5.1181, 9.0657, 10.136, 5.5903, 8.3469, 17.133, 10.336)
+FRICTION_PHI3 = (0.039533, 0.025882, -0.04607, 0.036194, 0.026226, -0.021047, 0.0035526)
+
+
+def friction_torque(qd: np.ndarray) -> np.ndarray:
+    """Gaz et al.'s identified joint friction at joint velocities `qd` (rad/s; any number of arms of 7 joints, one
+    after another): the torque a motor spends on friction, zero at rest."""
+    arms = len(qd) // JOINTS
+    phi1, phi2, phi3 = (np.tile(np.asarray(v), arms) for v in (FRICTION_PHI1, FRICTION_PHI2, FRICTION_PHI3))
+    return phi1 / (1 + np.exp(-phi2 * (qd + phi3))) - phi1 / (1 + np.exp(-phi2 * phi3))
+
+
 # Gaz et al. 2019, links 1-7: mass kg, centre of mass m, inertia kg·m² about it (Ixx, Iyy, Izz, Ixy, Ixz, Iyz)
 _INERTIALS = (
     (4.970684, (0.003875, 0.002081, -0.04762), (0.70337, 0.70661, 0.0091170, -0.00013900, 0.0067720, 0.019169)),

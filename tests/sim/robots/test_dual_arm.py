@@ -277,3 +277,86 @@ def test_effective_mass_lies_between_the_in_plane_principal_masses(arm: str) -> 
     # larger quantity: task 4.01-4.19 kg, assist 2.73-9.84 kg)
     np.testing.assert_allclose(lam_v, lam_v.T, rtol=1e-9, atol=1e-9)
     assert (np.linalg.eigvalsh(lam_v) > 0).all()
+
+
+# ------------------------------------------------------------------------------------- a real cell's imperfections
+
+
+def test_gaz_friction_is_zero_at_rest_opposes_motion_and_saturates_at_its_identified_level() -> None:
+    zero = panda.friction_torque(np.zeros(14))
+    np.testing.assert_allclose(zero, 0.0, atol=1e-15)
+    moving = panda.friction_torque(np.full(7, 0.1))
+    assert (moving > 0).all()  # a motor turning forward spends torque on friction
+    assert (panda.friction_torque(np.full(7, -0.1)) < 0).all()
+    phi1, phi2, phi3 = (np.array(v) for v in (panda.FRICTION_PHI1, panda.FRICTION_PHI2, panda.FRICTION_PHI3))
+    far = phi1 - phi1 / (1 + np.exp(-phi2 * phi3))  # q̇ → +∞: the sigmoid's top less its value at rest
+    np.testing.assert_allclose(panda.friction_torque(np.full(7, 50.0)), far, rtol=1e-9)
+    # joint 1 at 0.1 rad/s by hand: 0.54615/(1+e^{-5.1181·0.139533}) - 0.54615/(1+e^{-5.1181·0.039533})
+    expected = 0.54615 / (1 + math.exp(-5.1181 * 0.139533)) - 0.54615 / (1 + math.exp(-5.1181 * 0.039533))
+    assert moving[0] == pytest.approx(expected, rel=1e-12)
+
+
+def imperfect(**robot) -> tuple:
+    """A placed robot on the P-phase scene with the given imperfection parameters."""
+    scenario = layered_scenario()
+    data = scenario.model_dump(mode="json")
+    data["robot"] = {**data["robot"], **robot}
+    rig, bot = open_carriage(type(scenario).model_validate(data), budget_s=30.0, seed=0)
+    bot.place({"x_mm": 0.0, "y_mm": 0.0})
+    return rig, bot
+
+
+def test_a_delayed_torque_reaches_the_joints_the_set_number_of_periods_after_it_was_computed() -> None:
+    rig, robot = imperfect(control_delay_steps=2)
+    computed, applied = [], []
+    for _ in range(6):
+        rig.step()
+        computed.append(robot._computed.copy())
+        applied.append(rig.data.ctrl[robot._actuators].copy())
+    for k in range(2, 6):
+        np.testing.assert_array_equal(applied[k], computed[k - 2])
+
+
+def test_a_gravity_model_error_scales_the_compensation_and_friction_reaches_the_motors_minus_itself() -> None:
+    rig, robot = imperfect()
+    robot._control()
+    ideal = robot._computed.copy()
+    robot._bias_gain = 1.1
+    robot._control()  # the same state: only the law's gravity torque changed
+    bias = rig.data.qfrc_bias[robot._dofs]
+    np.testing.assert_allclose(robot._computed - ideal, 0.1 * bias, rtol=1e-9, atol=1e-12)
+    rig, robot = imperfect(uncompensated_friction=0.5)
+    rig.data.qvel[robot._dofs] = 0.05  # moving, so the friction is not zero (the law reads this state)
+    robot._control()
+    qd = rig.data.qvel[robot._dofs]
+    assert np.abs(panda.friction_torque(qd)).min() > 0.01
+    np.testing.assert_allclose(rig.data.ctrl[robot._actuators], robot._tau - 0.5 * panda.friction_torque(qd),
+                               rtol=1e-12)  # fmt: skip
+
+
+def test_a_late_assist_controller_starts_its_path_later_and_holds_till_then() -> None:
+    _, robot = imperfect(assist_latency_s=0.005)
+    assert robot._latency_steps == 5
+    path = np.column_stack([np.linspace(0.0, 1e-3, 50), np.zeros(50)])
+    start = robot._target_pos[1, :2].copy()
+    targets, velocities = robot._plan(1, path, 60, 5)
+    np.testing.assert_array_equal(targets[:5], np.tile(start + path[0], (5, 1)))
+    np.testing.assert_array_equal(targets[5:55], start + path)
+    np.testing.assert_array_equal(targets[55:], np.tile(start + path[-1], (5, 1)))
+    assert (velocities[:6] == 0).all() and velocities[6, 0] == pytest.approx(1e-3 / 49 / robot.dt)
+
+
+def test_a_payload_mass_error_adds_the_torque_that_holds_each_parts_misestimated_weight() -> None:
+    rig, robot = imperfect(payload_mass_error=0.1)
+    robot._control()
+    wrong = robot._computed.copy()
+    robot.params = robot.params.model_copy(update={"payload_mass_error": 0.0})
+    robot._control()  # the same state, the law's model exact again
+    m, d = rig.model, rig.data
+    expected = np.zeros(m.nv)
+    for body in robot._part_bodies:  # J_comᵀ (0, 0, 0.1 m g): peg 1.0 kg, ring 1.34 kg
+        jac = np.zeros((3, m.nv))
+        mujoco.mj_jacBodyCom(m, d, jac, None, body)
+        expected += 0.1 * m.body_mass[body] * 9.81 * jac[2]
+    np.testing.assert_allclose(wrong - robot._computed, expected[robot._dofs], rtol=1e-9, atol=1e-12)
+    assert np.abs(expected).max() > 0.05  # N·m: a real difference at the shoulder
