@@ -162,7 +162,6 @@ class DualArm(Robot):
         self._null = np.zeros((2, 6))
         self._power_step = np.zeros(2 * panda.JOINTS)
         self._speed_step = np.zeros(2 * panda.JOINTS)
-        self._torques = np.zeros((2, 2 * panda.JOINTS))  # rows: τ as applied, τ less the bias (gravity, Coriolis)
         self._bias_gain = 1.0 + params.gravity_model_error
         # the held parts' bodies, and the weight the law misestimates on each (N: e · m g)
         self._part_bodies = [int(m.site_bodyid[m.site(layout.held_sites[arm]).id]) for arm in ARMS]
@@ -173,7 +172,6 @@ class DualArm(Robot):
         self._delayed = np.zeros((params.control_delay_steps, 2 * panda.JOINTS))  # torques on their way, oldest first
         self._delay_primed = False
         self._latency_steps = round(params.assist_latency_s / self.dt)
-        self._products = np.zeros((2, 2 * panda.JOINTS))
         self._tau_posture = np.zeros(nv)
         # commands, per arm (rows: task, assist)
         self._target_pos = np.zeros((2, 3))
@@ -393,18 +391,18 @@ class DualArm(Robot):
         RMS q̇_i (Fig. 6's two quantities); each again `_bias_removed`, with the controller's bias torque (gravity
         and the Coriolis terms, which the arms' slow motion makes negligible) taken out of τ."""
         n = self._search_steps
+        log = self._search_log[:n]
+        tau, qd = log[:, 0], log[:, 1]
+        unbiased = tau - log[:, 2]
         velocity = np.sqrt(self._qd2_sum / n)
-        per_joint = {
-            "abs_sum": self._search_power_sum / n,
-            "positive": self._positive_sum[0] / n,
-            "rms_product": np.sqrt(self._tau2_sum / n) * velocity,
-            "abs_sum_bias_removed": self._unbiased_abs_sum / n,
-            "positive_bias_removed": self._positive_sum[1] / n,
-            "rms_product_bias_removed": np.sqrt(self._unbiased_tau2_sum / n) * velocity,
-        }
-        found = {name: _per_arm(values.reshape(2, -1).sum(axis=1)) for name, values in per_joint.items()}
-        found["net"] = _per_arm(self._net_sum[0] / n)
-        found["net_bias_removed"] = _per_arm(self._net_sum[1] / n)
+        found = {}
+        for suffix, torque in (("", tau), ("_bias_removed", unbiased)):
+            power = torque * qd  # (steps, joints)
+            per_joint = {"abs_sum": np.abs(power).mean(axis=0), "positive": np.maximum(power, 0.0).mean(axis=0),
+                         "rms_product": np.sqrt((torque * torque).mean(axis=0)) * velocity}  # fmt: skip
+            for name, values in per_joint.items():
+                found[name + suffix] = _per_arm(values.reshape(2, -1).sum(axis=1))
+            found["net" + suffix] = _per_arm(np.abs(power.reshape(n, 2, -1).sum(axis=2)).mean(axis=0))
         return {name: found[name] for name in sorted(found)}
 
     def _reset_measurements(self) -> None:
@@ -414,11 +412,9 @@ class DualArm(Robot):
         self._search_power_sum = np.zeros(joints)  # the same over the search
         self._tau2_sum = np.zeros(joints)  # Σ τ² and Σ q̇² per joint, over the search
         self._qd2_sum = np.zeros(joints)
-        # the other definitions of joint power, over the search; rows: τ as applied, τ less the bias torque
-        self._net_sum = np.zeros((2, 2))  # Σ_t |Σ_i τ_i q̇_i| per arm
-        self._positive_sum = np.zeros((2, joints))  # Σ_t max(τ_i q̇_i, 0) per joint
-        self._unbiased_abs_sum = np.zeros(joints)  # Σ_t |(τ_i - b_i) q̇_i| per joint
-        self._unbiased_tau2_sum = np.zeros(joints)  # Σ_t (τ_i - b_i)² per joint
+        # the search's torques, velocities and bias torques, one row a step (grown by doubling), from which the
+        # other definitions of joint power are computed once at the end: three copies a step, not a dozen sums
+        self._search_log = np.zeros((4096, 3, joints))
         self._steps = self._search_steps = self._saturated_steps = 0
 
     # ------------------------------------------------------------------ the control law
@@ -477,17 +473,17 @@ class DualArm(Robot):
                 mujoco.mj_jacBodyCom(m, d, self._part_jac, None, body)
                 bias += weight * self._part_jac[2]
         tau = (self._jac_flat.T @ force.reshape(12) + posture + bias)[self._dofs]
-        computed = np.maximum(np.minimum(tau, self._limits, out=self._computed), self._low, out=self._computed)
+        delayed = len(self._delayed)
+        out = self._computed if delayed else self._tau  # without a delay the torque computed is the one applied
+        computed = np.maximum(np.minimum(tau, self._limits, out=out), self._low, out=out)
         saturated = bool((computed != tau).any())
-        if len(self._delayed):  # the torque computed now reaches the joints control_delay_steps periods later
+        if delayed:  # the torque computed now reaches the joints control_delay_steps periods later
             if not self._delay_primed:  # as if the loop had been running: the first torques are the first computed
                 self._delayed[:] = computed
                 self._delay_primed = True
             self._tau[:] = self._delayed[0]
             self._delayed[:-1] = self._delayed[1:]
             self._delayed[-1] = computed
-        else:
-            self._tau[:] = computed
         applied = self._tau
         if self.params.uncompensated_friction:  # what each motor spends on friction does not reach the joint
             d.ctrl[self._actuators] = applied - self.params.uncompensated_friction * panda.friction_torque(qd)
@@ -509,14 +505,10 @@ class DualArm(Robot):
             self._tau2_sum += tau * tau
             self._qd2_sum += qd * qd
             self._search_steps += 1
-            torques, products = self._torques, self._products
-            torques[0] = tau
-            np.subtract(tau, bias, out=torques[1])
-            np.multiply(torques, qd, out=products)
-            self._net_sum += np.abs(products.reshape(2, 2, -1).sum(axis=2))
-            self._positive_sum += np.maximum(products, 0.0)
-            self._unbiased_abs_sum += np.abs(products[1])
-            self._unbiased_tau2_sum += torques[1] * torques[1]
+            if self._search_steps > len(self._search_log):
+                self._search_log = np.concatenate([self._search_log, np.zeros_like(self._search_log)])
+            logged = self._search_log[self._search_steps - 1]
+            logged[0], logged[1], logged[2] = tau, qd, bias
         if np.greater(np.abs(qd, out=self._speed_step), self._speed_limits).any():
             joint = int(np.argmax(np.abs(qd) / self._speed_limits))
             raise SafetyStop(

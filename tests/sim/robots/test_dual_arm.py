@@ -320,11 +320,11 @@ def test_a_delayed_torque_reaches_the_joints_the_set_number_of_periods_after_it_
 def test_a_gravity_model_error_scales_the_compensation_and_friction_reaches_the_motors_minus_itself() -> None:
     rig, robot = imperfect()
     robot._control()
-    ideal = robot._computed.copy()
+    ideal = robot._tau.copy()
     robot._bias_gain = 1.1
     robot._control()  # the same state: only the law's gravity torque changed
     bias = rig.data.qfrc_bias[robot._dofs]
-    np.testing.assert_allclose(robot._computed - ideal, 0.1 * bias, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(robot._tau - ideal, 0.1 * bias, rtol=1e-9, atol=1e-12)
     rig, robot = imperfect(uncompensated_friction=0.5)
     rig.data.qvel[robot._dofs] = 0.05  # moving, so the friction is not zero (the law reads this state)
     robot._control()
@@ -349,7 +349,7 @@ def test_a_late_assist_controller_starts_its_path_later_and_holds_till_then() ->
 def test_a_payload_mass_error_adds_the_torque_that_holds_each_parts_misestimated_weight() -> None:
     rig, robot = imperfect(payload_mass_error=0.1)
     robot._control()
-    wrong = robot._computed.copy()
+    wrong = robot._tau.copy()
     robot.params = robot.params.model_copy(update={"payload_mass_error": 0.0})
     robot._control()  # the same state, the law's model exact again
     m, d = rig.model, rig.data
@@ -358,5 +358,5 @@ def test_a_payload_mass_error_adds_the_torque_that_holds_each_parts_misestimated
         jac = np.zeros((3, m.nv))
         mujoco.mj_jacBodyCom(m, d, jac, None, body)
         expected += 0.1 * m.body_mass[body] * 9.81 * jac[2]
-    np.testing.assert_allclose(wrong - robot._computed, expected[robot._dofs], rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(wrong - robot._tau, expected[robot._dofs], rtol=1e-9, atol=1e-12)
     assert np.abs(expected).max() > 0.05  # N·m: a real difference at the shoulder
