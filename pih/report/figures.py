@@ -24,6 +24,9 @@ ARM_COLOURS = ("blue", "orange", "green", "purple", "sky", "vermillion", "yellow
 ARM_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "<")
 
 
+LEGEND_BESIDE = 16  # legend entries that still fit beside the axes of a 2.8 in high figure
+
+
 def arm_style(index: int) -> dict[str, Any]:
     """Colour and marker of the index-th arm of a figure (colour-blind safe, one meaning each)."""
     return {"color": COLOURS[ARM_COLOURS[index % len(ARM_COLOURS)]], "marker": ARM_MARKERS[index % len(ARM_MARKERS)]}
@@ -35,10 +38,13 @@ def final_offset_figure(view: RunView, target: Path) -> FigureFile | None:
     frame = view.frame
     if frame.empty or "final_offset_mm" not in frame:
         return None
-    fig = new_figure(DOUBLE_COLUMN, 2.8)
-    ax = fig.add_subplot()
     offsets = frame["final_offset_mm"].astype(float).clip(lower=OFFSET_FLOOR_MM)
     labels = view.labels()
+    # a legend of many arms (a sweep) goes below the axes in columns, the figure growing to hold it
+    entries = 2 * len(labels) + 1
+    columns = 1 if entries <= LEGEND_BESIDE else 3 if max(map(len, labels)) <= 20 else 2
+    fig = new_figure(DOUBLE_COLUMN, 2.8 if columns == 1 else 2.8 + 0.2 * math.ceil(entries / columns))
+    ax = fig.add_subplot()
     for i, label in enumerate(labels):
         group = view.group(label)
         ok = group["success"].astype(bool).to_numpy()
@@ -61,7 +67,10 @@ def final_offset_figure(view: RunView, target: Path) -> FigureFile | None:
     ax.xaxis.set_major_locator(MaxNLocator(nbins=8, integer=True, min_n_ticks=1))
     ax.set_xlim(trials.min() - 0.6, trials.max() + 0.6)
     ax.set(xlabel="trial", ylabel="final offset from hole axis (mm)")
-    fig.legend(loc="outside right upper")
+    if columns == 1:
+        fig.legend(loc="outside right upper")
+    else:
+        fig.legend(loc="outside lower center", ncols=columns)
     exact_zero = int((frame["final_offset_mm"].astype(float) < OFFSET_FLOOR_MM).sum())
     zeros = f" Offsets below {OFFSET_FLOOR_MM:g} mm ({exact_zero} trials) are drawn at it." if exact_zero else ""
     caption = (

@@ -19,12 +19,9 @@ import numpy as np
 
 from pih.config.sensitivity import Design, SensitivitySpec, point_name
 from pih.report.figure_file import COLOURS, DOUBLE_COLUMN, FigureFile, new_figure, save_figure
-from pih.report.sensitivity_metrics import default_value, metrics_of, point_values
+from pih.report.sensitivity_metrics import CONFIDENCE, RESAMPLES, default_value, metrics_of, point_values
 from pih.report.view import RunView
 from pih.rows import finite_or_null, strict_json
-
-RESAMPLES = 1000  # bootstrap resamples of the trajectories
-CONFIDENCE = 0.95
 
 
 @dataclass(frozen=True)
@@ -208,7 +205,7 @@ def markdown(campaign: str, spec: SensitivitySpec, design: Design, defaults: lis
         lines += [f"### {screening.metric}", "", f"The metric {hinge_sentence(screening)}.", ""]
         lines += [standing_sentence(screening, spec.trials), ""]
         defined = [v for v in screening.values if v is not None]
-        if defined:
+        if defined and not screening.constant:
             lines += [f"Over the points it runs from {_number(min(defined))} to {_number(max(defined))}.", ""]
         if screening.effects and not screening.constant:
             lines += ["| factor | μ* | μ | σ | direction |", "|---|---|---|---|---|"]

@@ -14,10 +14,10 @@ import pandas as pd
 from pih.config.sensitivity import DEFAULT_POINT, Design, MetricSpec, SensitivitySpec, point_name
 from pih.report.stats import wilson_interval
 from pih.report.summary import GROUND_TRUTH, criterion_hits
-from pih.report.view import RunView
+from pih.report.view import ArmInfo, RunView
 
 Rows = Callable[[str], pd.DataFrame]  # an arm's rows at one point, by the arm's label
-RESAMPLES = 1000
+RESAMPLES = 1000  # bootstrap resamples: of the trajectories (the effects) and of the default point's trials
 CONFIDENCE = 0.95
 
 
@@ -51,8 +51,9 @@ def metrics_of(view: RunView, spec: SensitivitySpec, paper: dict[str, dict[str, 
     return found
 
 
-def _base_arms(view: RunView) -> list:
-    seen: dict[str, object] = {}
+def _base_arms(view: RunView) -> list[ArmInfo]:
+    """One arm per strategy of the screening (its points share the strategy's label)."""
+    seen: dict[str, ArmInfo] = {}
     for arm in view.arms:
         seen.setdefault(arm.base_label, arm)
     return list(seen.values())
