@@ -21,15 +21,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_car
-    date: '2026-12-21T22:07:02+00:00'
+    date: '2026-12-22T00:28:31+00:00'
     trials: 20
     seed: 104
     campaign_hash: c122951159eda82aa204f3753aaeef8c51788b51fad32d4c3950ed48593af22d
-    code: {version: 0.1.0, commit: 3fa34606251c33bc416db49ad0835e34dd5ed628, dirty: false, source_sha256: 45c567aec37f2b083932c511bde3e7bb6db9526869cfa2161271d38d97d1cb5e}
+    code: {version: 0.1.0, commit: eb48ce2350ad37f8027ab72ba1ba00681755db53, dirty: false, source_sha256: 88120bcd5afa2dd902a319119a212f89211bc7f20fcbef3d0160225ceca0479f}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_car.reference.jsonl
-    rows_sha256: e12eed157791eeec1ea2bdd492c29fdf2e1ebe8abd8fd007b345d3f925d395b6
+    rows_sha256: c39f4c3335a6b3667d634af4ebd5f14234335235ffbab9566df814eb17b76476
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

@@ -25,15 +25,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_layered
-    date: '2026-12-21T22:09:03+00:00'
+    date: '2026-12-22T00:29:16+00:00'
     trials: 8
     seed: 105
     campaign_hash: 0ec606b7988e7f622acb5234c460f0c7ccf0a71e35346a5c1f55cf5e306bcdd1
-    code: {version: 0.1.0, commit: 3fa34606251c33bc416db49ad0835e34dd5ed628, dirty: true, source_sha256: 45c567aec37f2b083932c511bde3e7bb6db9526869cfa2161271d38d97d1cb5e}
+    code: {version: 0.1.0, commit: eb48ce2350ad37f8027ab72ba1ba00681755db53, dirty: true, source_sha256: 88120bcd5afa2dd902a319119a212f89211bc7f20fcbef3d0160225ceca0479f}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_layered.reference.jsonl
-    rows_sha256: 0184c996883c4051f943b8424373cd78480973b436fb9f1ac4d416b8a79751af
+    rows_sha256: 3124560020157cc5dc09eb7e4a82af56a5550c0141912eccdbdfd913005a162f
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

@@ -20,15 +20,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_round
-    date: '2026-12-21T22:10:20+00:00'
+    date: '2026-12-22T00:29:44+00:00'
     trials: 30
     seed: 101
     campaign_hash: e695c7fda4d019b4dd22e77e5553e7759b4cd565d1b125257e9cbf09e2fda7ac
-    code: {version: 0.1.0, commit: 3fa34606251c33bc416db49ad0835e34dd5ed628, dirty: true, source_sha256: 45c567aec37f2b083932c511bde3e7bb6db9526869cfa2161271d38d97d1cb5e}
+    code: {version: 0.1.0, commit: eb48ce2350ad37f8027ab72ba1ba00681755db53, dirty: true, source_sha256: 88120bcd5afa2dd902a319119a212f89211bc7f20fcbef3d0160225ceca0479f}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_round.reference.jsonl
-    rows_sha256: 0a1e6549902fcd0756603dec512f40e0f44bfad49592b2e345570d84747dc8c0
+    rows_sha256: ab23e85f85551d90eee4948094c8b1b0aacd8d22bc00eeab7d59fe2f88152713
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC

@@ -19,15 +19,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_square
-    date: '2026-12-21T22:11:39+00:00'
+    date: '2026-12-22T00:30:13+00:00'
     trials: 6
     seed: 103
     campaign_hash: 496ce7df320d9f103fb9999541603a2719806733facfbf44998d3420371e75f8
-    code: {version: 0.1.0, commit: 3fa34606251c33bc416db49ad0835e34dd5ed628, dirty: true, source_sha256: 45c567aec37f2b083932c511bde3e7bb6db9526869cfa2161271d38d97d1cb5e}
+    code: {version: 0.1.0, commit: eb48ce2350ad37f8027ab72ba1ba00681755db53, dirty: true, source_sha256: 88120bcd5afa2dd902a319119a212f89211bc7f20fcbef3d0160225ceca0479f}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_square.reference.jsonl
-    rows_sha256: 7d9593f6e28f7ec8eb9b51a91510239ce742f06d9c520477abdff358eb860d9d
+    rows_sha256: bf26e9341ee82dff44d7aa80398c548e59cfeb5f75b3561bbe2140237b731f61
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 SkylakeX
       cpu: AuthenticAMD family 25 model 17 AMD EPYC
