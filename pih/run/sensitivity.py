@@ -10,6 +10,7 @@ resumes where it stopped.
 from __future__ import annotations
 
 import copy
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -62,7 +63,8 @@ def screening_campaign(path: Path, spec: SensitivitySpec, design: Design, *, fac
     )
 
 
-def _derived(name: str, labels: list[str], variants: list[dict[str, Any]], *, trials: int) -> Any:
+def _derived(name: str, labels: list[str], variants: list[dict[str, Any]], *,
+             trials: int) -> Callable[[dict[str, Any]], None]:  # fmt: skip
     """How the campaign's document becomes the screening's: its chosen strategies, one variant per point, the
     first `trials` starts, no traces, films, paper figures or expectations (the screening is not the paper's
     campaign)."""

@@ -493,8 +493,9 @@ class DualArm(Robot):
             self._measure(applied, qd, d.qfrc_bias[self._dofs], saturated=saturated)
 
     def _measure(self, tau: np.ndarray, qd: np.ndarray, bias: np.ndarray, *, saturated: bool) -> None:
-        """Accumulate one step of joint power (and, while searching, squared torque and velocity and the other
-        definitions' sums, each also with the bias torque taken out); stop on a joint over its speed limit."""
+        """Accumulate one step of joint power (and, while searching, squared torque and velocity, and the step's
+        torque, velocity and bias torque into the search's log, for the other definitions); stop on a joint over
+        its speed limit."""
         power = np.multiply(tau, qd, out=self._power_step)
         np.abs(power, out=power)
         self._power_sum += power
