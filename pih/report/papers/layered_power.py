@@ -13,9 +13,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from pih.report.cells import interval_text, num
+from pih.report.cells import num
 from pih.report.frames import column, ok_rows
-from pih.report.papers.layered_tables import ARMS, paper_power_change, power_change, signed_pct
+from pih.report.papers.layered_tables import ARMS, change_cell, paper_power_change, power_change, signed_pct
 from pih.report.table import Block, Table
 
 FIELD = "joint_power_by_definition_w"  # the dual-arm robot's row field: {definition: {task, assist, total}}
@@ -74,8 +74,8 @@ def power_definitions_blocks(uni: tuple[str, pd.DataFrame], bi: tuple[str, pd.Da
             trials = max(trials, change["trials"])
             if not change["trials"]:
                 continue
-            rows.append([text, num(float(paired["uni_total"].mean())), num(float(paired["bi_total"].mean())),
-                         _cell(change, "change"), _cell(change, "task_own"), _cell(change, "assist_own")])  # fmt: skip
+            cells = [change_cell(change, k) for k in ("change", "task_own", "assist_own")]
+            rows.append([text, num(float(paired["uni_total"].mean())), num(float(paired["bi_total"].mean())), *cells])
     if not rows:
         return []
     totals = [(strategies.get(x, {}).get("values") or {}).get("joint_power_total_w") for x in (uni_label, bi_label)]
@@ -102,12 +102,7 @@ def _fig6_reading(uni: pd.DataFrame, bi: pd.DataFrame, uni_label: str, bi_label:
     velocity = power_change(_paired(uni, bi, _rms_sum("rms_velocity")))
     if not torque["trials"] or not velocity["trials"]:
         return []
-    parts = [f"the {arm} arm's Σ RMS τ {_cell(torque, f'{arm}_own')} and Σ RMS q̇ {_cell(velocity, f'{arm}_own')}"
-             for arm in ARMS]  # fmt: skip
+    parts = [f"the {arm} arm's Σ RMS τ {change_cell(torque, f'{arm}_own')} and Σ RMS q̇ "
+             f"{change_cell(velocity, f'{arm}_own')}" for arm in ARMS]  # fmt: skip
     return ["", f"Fig. 6's reading (paper 002, V-C: torque unchanged, velocity down): from {uni_label} to {bi_label}, "
             f"{'; '.join(parts)} (paired, 95 % bootstrap intervals)."]  # fmt: skip
-
-
-def _cell(change: dict[str, Any], name: str) -> str:
-    value, low, high = change[name]
-    return f"{signed_pct(value)} {interval_text(low, high, change['trials'], signed_pct)}"

@@ -194,6 +194,12 @@ def paper_power_change(uni_paper: Mapping[str, Any], bi_paper: Mapping[str, Any]
     return out
 
 
+def change_cell(change: Mapping[str, Any], name: str) -> str:
+    """One of `power_change`'s statistics as a signed percentage with its interval: "-8.0 % [-10.2 %, -5.9 %]"."""
+    value, low, high = change[name]
+    return f"{signed_pct(value)} {interval_text(low, high, change['trials'], signed_pct)}"
+
+
 def power_change_blocks(uni: tuple[str, pd.DataFrame], bi: tuple[str, pd.DataFrame], reference: Mapping) -> list[Block]:
     """The paired relative change in total joint power from the uni to the bi arm, and its split by robot arm."""
     (uni_label, uni_group), (bi_label, bi_group) = uni, bi
@@ -205,8 +211,7 @@ def power_change_blocks(uni: tuple[str, pd.DataFrame], bi: tuple[str, pd.DataFra
         return [f"### {title}", "", "No trial is status ok with its joint power recorded in both arms."]
 
     def cell(name: str) -> str:
-        value, low, high = change[name]
-        return f"{signed_pct(value)} {interval_text(low, high, change['trials'], signed_pct)}"
+        return change_cell(change, name)
 
     rows = [[f"total joint power, mean {bi_label} / mean {uni_label} − 1", cell("change"), signed_pct(paper["change"])]]
     rows += [[f"{arm} arm's part of the change", cell(f"{arm}_part"), signed_pct(paper[f"{arm}_part"])] for arm in ARMS]
