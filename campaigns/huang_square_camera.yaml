@@ -45,17 +45,17 @@ variants:
     strategies: [Dual monocular vision (morphology)]
     scenario: {sensors: {end_camera: {imaging: &gamma {full_well_e: 10700, gamma: 0.45}},
                          bottom_camera: {imaging: *gamma}}}
-  # Vignetting: an ideal thin lens's natural cos^4 fall-off (physics; a real lens adds its own): 0.72 of the
-  # centre's light in the end camera's corners (22.6 deg off the axis), 0.80 in the bottom camera's
+  # Vignetting: an ideal thin lens's natural cos^4 fall-off (physics; a real lens adds its own): 0.92 of the
+  # centre's light in the end camera's corners (11.9 deg off the axis), 0.80 in the bottom camera's
   - name: vignetting
     strategies: [Dual monocular vision (morphology)]
     scenario: {sensors: {end_camera: {imaging: &vignetting {full_well_e: 10700, vignetting_exponent: 4}},
                          bottom_camera: {imaging: *vignetting}}}
   # Defocus: each camera focused at its look-at point, f/4 (judgement: a C-mount lens stopped down two stops from
   # f/2). The image pixel is 3.45 um x 2448 / 200 = 42.2 um of the IMX250 (its 5 MP frame resized to 200 px
-  # across), so the fields of view give 12.7 mm (end) and 16.3 mm (bottom) lenses, near the 12 and 16 mm stock
-  # focal lengths. The gear face 50 mm below the key's top blurs over 15 px in the end camera; the light is
-  # integrated before the sensor clips, so a blurred highlight blooms
+  # across), so the fields of view give 25.0 mm (end) and 16.3 mm (bottom) lenses, the 25 and near the 16 mm
+  # stock focal lengths. The gear face 50 mm below the key's top blurs over about 4 px in the end camera (213 mm
+  # away); the light is integrated before the sensor clips, so a blurred highlight blooms
   - name: defocus f/4
     strategies: [Dual monocular vision (morphology)]
     scenario: {sensors: {end_camera: {imaging: &defocus {full_well_e: 10700, f_number: 4.0, pixel_pitch_um: 42.2}},
@@ -81,8 +81,9 @@ variants:
   - name: ring light
     strategies: [Dual monocular vision (morphology)]
     scenario: {geometry: {lights: [{name: lamp, pos_mm: [100, -150, 600], dir: [-0.15, 0.25, -1.0]},
-                                   {name: ring_light, type: spot, mount: flange, room: false, pos_mm: [45, 0, 0],
-                                    dir: [-13, 0, -45], cutoff_deg: 30, diffuse: 0.3, specular: 0.3, ambient: 0.0}]}}
+                                   {name: ring_light, type: spot, mount: carriage, room: false,
+                                    pos_mm: [70.7, 70.7, 255], dir: [-52.3, -52.3, -200], cutoff_deg: 15,
+                                    diffuse: 0.3, specular: 0.3, ambient: 0.0}]}}
   # ---- the documented ones together: sensor noise, vignetting, defocus, textures, the spot lamp (gamma stays
   # at the camera's default of 1) --------------------------------------------------------------------------
   - name: documented camera

@@ -54,8 +54,9 @@ variants:
     params: {segmentation: huang_square_spot_lamp/segnet.eqx}
   - name: ring light             # not the paper's set-up: a what-if, as in huang_square_camera
     scenario: {geometry: {lights: [{name: lamp, pos_mm: [100, -150, 600], dir: [-0.15, 0.25, -1.0]},
-                                   {name: ring_light, type: spot, mount: flange, room: false, pos_mm: [45, 0, 0],
-                                    dir: [-13, 0, -45], cutoff_deg: 30, diffuse: 0.3, specular: 0.3, ambient: 0.0}]}}
+                                   {name: ring_light, type: spot, mount: carriage, room: false,
+                                    pos_mm: [70.7, 70.7, 255], dir: [-52.3, -52.3, -200], cutoff_deg: 15,
+                                    diffuse: 0.3, specular: 0.3, ambient: 0.0}]}}
     params: {segmentation: huang_square_ring_light/segnet.eqx}
 reference:
   source: "Huang et al., IEEE Access (paper 000), Tables 1 and 3 (printed beside every arm)"

@@ -95,6 +95,10 @@ SQUARE_START = {  # the square stage's start: on the axis, the key turned off th
     "deflection": {"kind": "uniform_deflection", "min_deg": 1.0, "max_deg": 90.0},
     "light": {"kind": "choice", "conditions": ["normal", "low", "intense", "relatively_strong", "relatively_low"]},
 }
+SQUARE_BOARDS = {  # keyway_vision's calibration boards for keyed_60mm_square (as configs/strategies/square_vision_*)
+    "end_board": {"centre_mm": [18.4, 18.4, 55.0], "square_mm": 4.0},
+    "bottom_board": {"centre_mm": [32.2, 0.0, 20.0], "square_mm": 2.0},
+}
 TINY_SEGMENTATION = {
     "kind": "segmentation",
     "name": "tiny_segnet",

@@ -52,13 +52,17 @@ sensors:                         # name -> kind and its keys (pih.sensors)
     noise_moment_nm: 0.0076      # paper 000, III-A.1
     lowpass_hz: 50.0             # as keyed_60mm
     tare_s: 0.05
-  end_camera:                    # paper 000, II-B: on the flange (turns with the shaft), sees the key's corner Q
+  end_camera:                    # paper 000, II-B: "an end camera" on the robot, to find the key's corner Q
     kind: camera
-    mount: flange                # the shaft's top, 100 mm above its tip
-    pos_mm: [45.0, 0.0, 0.0]     # not stated: on a bracket 45 mm out from the axis, clear of the 34 mm key
-    look_at_mm: [32.0, 0.0, -45.0] # the key's top end, 45 mm below the flange
-    up: [1.0, 0.0, 0.0]          # image up = radially out: the key's 18 mm width runs across the image
-    fovy_deg: 28.0               # not stated: 22 x 30 mm at the key's top (0.15 mm per pixel)
+    mount: carriage              # the robot's end before its sixth joint (the tip's mount): it does not turn
+                                 # with the shaft, so the key moves across its image as the shaft turns
+    pos_mm: [70.7, 70.7, 255.0]  # not stated: on a bracket 100 mm out along the bisector of the key's 1-90 deg
+                                 # arc, 200 mm above the key's top (155 mm above the flange), clear of the shaft
+    look_at_mm: [18.4, 18.4, 55.0] # the arc's middle in the key's top plane, 5 + 50 mm above the tip
+    up: [-1.0, -1.0, 0.0]        # image up = toward the axis: the arc runs across the image
+    fovy_deg: 14.44              # not stated: a 25 mm lens on the image's 42.2 um pixels (a 3.45 um IMX250
+                                 # pixel x 2448/200): 2 atan(75 x 0.0422 / 25); 74 x 56 mm at the key's top,
+                                 # 0.37 mm per pixel, the whole arc with the key's 18 mm width on either end
     width: 200                   # paper 000, III-B.1: images of [200, 150, 3]
     height: 150
     noise_sigma: 3.0             # not stated: 3 of 255 levels, an industrial CMOS camera's read noise

@@ -16,10 +16,18 @@ params:
   drop_mm: 0.2                   # or the peg 0.2 mm lower than where the key met the face: far above the µm
                                  # of contact, reached 20 ms after the key finds the keyway (10 N over 1000 N·s/m)     # ... and M <= 0.01 N·m
   turn_speed_deg_s: 15.0         # not stated: the pressed key's corner slides at 9 mm/s on the gear face
-  key_plane_below_camera_mm: 45.0  # the key's top end: 5 + 50 mm above the tip of the 100 mm shaft
-  gear_face_z_mm: 0.0            # the gear face, taught
-  key_min_area_px: 800           # the key's proud top face is 4 x 18 mm, 27 x 120 px at 0.15 mm/px: a region
-  key_min_aspect: 2.0            # a third that size, or one nowhere near its 4.5:1 shape, is not the key
+  end_board:                     # the end camera's calibration: a checkerboard laid in the key's top plane
+    centre_mm: [18.4, 18.4, 55.0] # in the robot's end frame (the tip's mount): the key's top is 5 + 50 mm above
+                                 # the tip; centred under the camera's look-at
+    squares: [10, 7]             # not stated: 9 x 6 inner corners, 40 x 28 mm, a printed board's size for a
+    square_mm: 4.0               # 74 x 56 mm view: 11 pixels a square
+  bottom_board:                  # the bottom camera's: a board face down on the gear face (taught)
+    centre_mm: [32.2, 0.0, 20.0] # in the table's frame (its origin 20 mm under the gear face, on the axis)
+    squares: [10, 7]             # not stated: 20 x 14 mm in a 31 x 23 mm view, 12 pixels a square
+    square_mm: 2.0
+  key_min_area_px: 250           # the key's proud top face is 4 x 18 mm, 510-550 px at 0.37 mm/px across the
+  key_min_aspect: 2.0            # 1-90 deg starts: a region half that size, or one nowhere near its 4.5:1
+                                 # shape, is not the key
   key_max_aspect: 10.0
   keyway_min_area_px: 20         # what of the keyway the key leaves open: down to a one-pixel strip its
                                  # 4.4 mm (27 px) long

@@ -11,8 +11,8 @@ scenario:                        # campaigns/huang_square_camera.yaml, variant "
   from: keyed_60mm_square
   geometry:
     lights: [{name: lamp, pos_mm: [100, -150, 600], dir: [-0.15, 0.25, -1.0]},
-             {name: ring_light, type: spot, mount: flange, room: false, pos_mm: [45, 0, 0], dir: [-13, 0, -45],
-              cutoff_deg: 30, diffuse: 0.3, specular: 0.3, ambient: 0.0}]
+             {name: ring_light, type: spot, mount: carriage, room: false, pos_mm: [70.7, 70.7, 255],
+              dir: [-52.3, -52.3, -200], cutoff_deg: 15, diffuse: 0.3, specular: 0.3, ambient: 0.0}]
 out: huang_square_ring_light
 frames:
   train_images: 200              # paper 000, III-B.1: 200 labelled images

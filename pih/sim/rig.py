@@ -157,6 +157,7 @@ class Rig:
         trace: bool = False,
     ) -> None:
         self.model = scene.model
+        self.spec = scene.spec  # what the scene was built from: a calibration board is added to a copy of it
         self.data = mujoco.MjData(self.model)
         self.facts = scene.facts
         self.layout = scene.layout  # what the scene tells its robot kind about placing itself

@@ -15,7 +15,7 @@ out; a fixed half pixel would put a key tilted by 17 degrees about 0.8 px outsid
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import cv2
 import numpy as np
@@ -38,6 +38,7 @@ class Region:
     rectangularity: float
     aspect: float
     centre_px: np.ndarray
+    at_edge: bool = False  # a pixel of it on the image's border: its outline may run on beyond the frame
 
 
 @dataclass(frozen=True)
@@ -49,6 +50,7 @@ class ShapeFilter:
     min_rectangularity: float = 0.0
     min_aspect: float = 1.0
     max_aspect: float = math.inf
+    whole: bool = False  # only regions clear of the image's border: an object cut by the frame has no true corners
 
     def __post_init__(self) -> None:
         if self.min_area_px < 1 or (self.max_area_px is not None and self.max_area_px < self.min_area_px):
@@ -64,6 +66,7 @@ class ShapeFilter:
             and (self.max_area_px is None or region.area_px <= self.max_area_px)
             and region.rectangularity >= self.min_rectangularity
             and self.min_aspect <= region.aspect <= self.max_aspect
+            and not (self.whole and region.at_edge)
         )
 
 
@@ -80,6 +83,11 @@ def regions(mask: np.ndarray) -> list[Region]:
     rows, cols = np.divmod(pixels, mask.shape[1])
     centres = np.column_stack((cols + 0.5, rows + 0.5)).astype(np.float32)
     found = [_fit(points) for points in np.split(centres, np.cumsum(sizes)[:-1])] if count > 1 else []
+    height, width = mask.shape
+    left, top = stats[1:count, cv2.CC_STAT_LEFT], stats[1:count, cv2.CC_STAT_TOP]
+    right, bottom = left + stats[1:count, cv2.CC_STAT_WIDTH], top + stats[1:count, cv2.CC_STAT_HEIGHT]
+    at_edge = (left == 0) | (top == 0) | (right == width) | (bottom == height)
+    found = [replace(region, at_edge=bool(edge)) for region, edge in zip(found, at_edge, strict=True)]
     return sorted(found, key=lambda region: region.area_px, reverse=True)
 
 

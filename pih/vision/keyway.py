@@ -1,4 +1,4 @@
-"""From detected regions to the square stage's geometry (paper 000, III-B.2): corners in the world, and the
+"""From corners on the table to the square stage's geometry (paper 000, III-B.2): the outer corners, and the
 coarse and fine deflection angles α = 2·arcsin(PQ / 2·OP) and β = 2·arcsin(e1e2 / 2·Oe1).
 
 Angles are counterclockwise seen from above, about the hole axis O. The key's corner Q and the keyway's corner
@@ -11,14 +11,6 @@ import math
 
 import cv2
 import numpy as np
-
-from pih.vision.camera_model import PinholeCamera
-from pih.vision.corners import Region
-
-
-def world_corners(region: Region, camera: PinholeCamera, z_world: float) -> np.ndarray:
-    """The region's rectangle corners where their pixel rays meet the plane z = z_world: (4, 2) x, y in metres."""
-    return camera.to_plane(region.corners_px, z_world)[:, :2]
 
 
 def outer_corners(corners_xy: np.ndarray, axis_xy: np.ndarray) -> np.ndarray:

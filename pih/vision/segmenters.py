@@ -11,7 +11,7 @@ from typing import Literal, Protocol
 
 import numpy as np
 
-from pih.vision.morphology import threshold_mask
+from pih.vision.morphology import brightest_class_mask, threshold_mask
 
 Target = Literal["key", "aperture"]
 CLASSES: dict[str, int] = {"background": 0, "key": 1, "aperture": 2}  # the learned net's output classes
@@ -24,12 +24,16 @@ class Segmenter(Protocol):
 
 
 class ThresholdSegmenter:
-    """Binary threshold segmentation: bright pixels (Otsu's threshold unless one is given) are the target."""
+    """Binary threshold segmentation: bright pixels are the target, above a given threshold, or else Otsu's: one
+    Otsu threshold for the light through the keyway (bright on the dark underside), the brightest of three
+    classes for the key's face (bright on the lit gear face, beside the shaft's shaded side)."""
 
     def __init__(self, threshold: int | None = None) -> None:
         self.threshold = threshold
 
     def mask(self, image: np.ndarray, target: Target) -> np.ndarray:
+        if self.threshold is None and target == "key":
+            return brightest_class_mask(image)
         return threshold_mask(image, threshold=self.threshold)
 
 

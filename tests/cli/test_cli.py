@@ -14,7 +14,7 @@ import pytest
 from typer.testing import CliRunner
 
 from pih.cli import app
-from tests.conftest import REPO, interruptible, small_campaign
+from tests.conftest import REPO, SQUARE_BOARDS, interruptible, small_campaign
 
 runner = CliRunner()
 
@@ -273,7 +273,9 @@ def test_a_deflection_on_a_scene_without_a_sixth_joint_is_refused(write_campaign
 
 
 def test_a_learned_detector_without_its_net_is_refused(write_campaign) -> None:
-    data = small_campaign(**{**SQUARE, "strategies": [{"name": "keyway_vision", "params": {"detector": "learned"}}]})
+    data = small_campaign(
+        **{**SQUARE, "strategies": [{"name": "keyway_vision", "params": {"detector": "learned", **SQUARE_BOARDS}}]}
+    )
     data["initial_error"]["light"]["conditions"] = ["normal"]
     result = runner.invoke(app, ["validate", str(write_campaign(data))])
     assert result.exit_code == 2 and "needs `segmentation`" in result.stderr

@@ -22,7 +22,7 @@ def test_frames_are_labelled_by_the_camera_they_come_from(tiny_segnet) -> None:
         wanted = CLASSES[spec.frames.cameras[camera]]
         assert set(np.unique(label)) <= {0, wanted}
         if camera == "end_camera":  # the end camera always sees the key's top face
-            assert (label == wanted).sum() > 1000
+            assert (label == wanted).sum() > 400  # its 72 mm² at 0.37 mm per pixel: about 520
     again = render_frames(spec, 4, stream=0)
     assert np.array_equal(frames.images, again.images)  # deterministic from the file's seed
     other = render_frames(spec, 4, stream=1)

@@ -94,12 +94,17 @@ def test_the_sixth_joint_holds_its_angle_against_the_pressed_key(scenario) -> No
 
 
 def test_the_key_face_label_is_where_the_geometry_projects(scenario) -> None:
+    """The key's proud top face is 4 x 18 mm = 72 mm²; the end camera's pixel covers 0.372² mm² of the key's plane
+    where its axis meets it (`mm_per_px`), so the face fills about 520 pixels (within 15 %: the face lies off the
+    axis, nearer or farther), and its true corners lie on the labelled pixels."""
     pytest.importorskip("cv2")
     rig, robot, _ = pressed(scenario, deflection_deg=40.0, hold_s=0.0)
     camera = robot._cameras["end_camera"]
     labels = camera.labels(rig.data)
     face = labels == rig.model.geom(KEY_FACE).id
-    assert face.sum() > 1000
+    gsd = camera.camera_model(rig.data).mm_per_px(float(rig.goal.landmarks()["Q"][2]))
+    assert abs(gsd - 0.372) < 0.002
+    assert abs(face.sum() - 72.0 / gsd**2) < 0.15 * 72.0 / gsd**2
     frame = robot.capture("end_camera")
     corners = rig.goal.landmarks()
     for name in ("Q", "Q'"):

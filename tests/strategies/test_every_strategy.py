@@ -10,7 +10,7 @@ from pih.run.plan import plan
 from pih.sim.scenes import SCENES
 from pih.strategies import STRATEGIES
 from pih.trial import run_trial
-from tests.conftest import SQUARE_START, small_campaign
+from tests.conftest import SQUARE_BOARDS, SQUARE_START, small_campaign
 
 
 def strategy_setup(name: str, tiny_models) -> dict:
@@ -18,7 +18,7 @@ def strategy_setup(name: str, tiny_models) -> dict:
     if name in ("keyway_vision", "blind_circumferential"):
         pytest.importorskip("cv2")
         start = {**SQUARE_START, "deflection": {"kind": "uniform_deflection", "min_deg": 2.0, "max_deg": 3.0}}
-        params = {"detector": "morphology"} if name == "keyway_vision" else {}
+        params = {"detector": "morphology", **SQUARE_BOARDS} if name == "keyway_vision" else {}
         return {"scenario": "keyed_60mm_square", "initial_error": start,
                 "strategies": [{"name": name, "params": params}]}  # fmt: skip
     if name == "position_vector":

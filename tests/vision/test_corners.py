@@ -119,3 +119,18 @@ def test_shape_filter_bounds() -> None:
 def test_mask_must_be_two_dimensional() -> None:
     with pytest.raises(ValueError):
         regions(np.zeros((H, W, 3), dtype=bool))
+
+
+def test_a_region_on_the_image_border_is_marked_and_a_whole_filter_passes_it_over() -> None:
+    mask = np.zeros((H, W), dtype=bool)
+    mask[0:20, 60:140] = True  # cut by the top edge: a band of the shaft's top face, say
+    mask[80:95, 40:100] = True  # clear of every edge
+    cut, clear = regions(mask)
+    assert cut.at_edge and not clear.at_edge
+    assert best_region(mask, ShapeFilter(min_aspect=2.0)).area_px == cut.area_px  # the larger
+    assert best_region(mask, ShapeFilter(min_aspect=2.0, whole=True)).area_px == clear.area_px
+    sides = ((slice(130, 150), slice(10, 50)), (slice(10, 30), slice(0, 5)), (slice(10, 30), slice(195, 200)))
+    for rows, columns in sides:
+        edge = np.zeros((H, W), dtype=bool)
+        edge[rows, columns] = True
+        assert regions(edge)[0].at_edge  # bottom, left and right edges too

@@ -8,8 +8,8 @@ import pytest
 
 cv2 = pytest.importorskip("cv2")
 
-from pih.vision.corners import ShapeFilter  # noqa: E402
-from pih.vision.morphology import detect, threshold_mask  # noqa: E402
+from pih.vision.corners import ShapeFilter, best_region  # noqa: E402
+from pih.vision.morphology import brightest_class_mask, detect, threshold_mask  # noqa: E402
 from tests.vision.test_corners import nearest_errors, rectangle  # noqa: E402
 
 H, W = 150, 200
@@ -97,3 +97,21 @@ def test_image_must_be_uint8_rgb() -> None:
         threshold_mask(np.zeros((H, W), dtype=np.uint8))
     with pytest.raises(ValueError):
         threshold_mask(np.zeros((H, W, 3), dtype=np.float32))
+
+
+def test_the_brightest_of_three_classes_parts_a_key_from_its_lit_ground_beside_a_shadow() -> None:
+    """A key at 150 on a gear face at 90 beside a shadow at 25 (the end camera's levels in normal light): one Otsu
+    threshold falls between shadow and the rest, so it takes the gear face with the key; the second, among the
+    pixels above the first, parts the key from the face."""
+    corners = rectangle((120.0, 80.0), 60.0, 14.0, 17.0)
+    image = frame(corners, key=150.0, ground=90.0).astype(float)
+    image[:, :60] = 25.0  # the shaft's shaded side
+    image = image.astype(np.uint8)
+    one = threshold_mask(image)
+    assert one[:, 60:].mean() > 0.95  # the whole lit face, key and gear alike
+    key = brightest_class_mask(image)
+    found = best_region(key, KEY)
+    assert found is not None
+    assert nearest_errors(found.corners_px, corners).max() < 1.0
+    assert not key[:, :60].any()
+    assert np.array_equal(brightest_class_mask(np.zeros((H, W, 3), np.uint8)), np.zeros((H, W), bool))

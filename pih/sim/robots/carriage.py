@@ -23,6 +23,7 @@ import numpy as np
 from pydantic import NonNegativeFloat, PositiveFloat
 
 from pih.config.base import added_key
+from pih.sim.calibration_board import BoardPicture, BoardSpec, board_image
 from pih.sim.contact_slip import SlipMeter
 from pih.sim.contact_state import peg_contact_state
 from pih.sim.rig import Rig
@@ -519,13 +520,28 @@ class Carriage(Robot):
     def capture(self, camera: str) -> Frame:
         """One frame of the camera sensor `camera`: the robot holds still for its exposure, then reads it.
         Feature `cameras`."""
-        if camera not in self._cameras:
-            raise KeyError(f"no camera sensor {camera!r}; the scenario's cameras: {', '.join(self._cameras) or 'none'}")
-        sensor = self._cameras[camera]
+        sensor = self._camera(camera)
         self._run(sensor.exposure_steps)
         frame = sensor.capture(self._data, time_s=self.time)
         self._rig.record_frame(frame)
         return frame
+
+    def camera_mount(self, camera: str) -> str:
+        """The mount the camera `camera` is fixed to (the cell's wiring: `table`, or a part of the robot)."""
+        return self._camera(camera).params.mount
+
+    def board_picture(self, camera: str, board: BoardSpec) -> BoardPicture:
+        """The camera's picture of a checkerboard laid at `board` in its mount's frame, the scene at rest: what a
+        user photographs to calibrate it (`pih.sim.calibration_board`). Taken before the trials: no time passes.
+        Feature `cameras`."""
+        sensor = self._camera(camera)
+        image = board_image(self._rig.spec, self._model, camera, sensor.params, board)
+        return BoardPicture(image, from_above=sensor.params.pos_mm[2] > board.centre_mm[2])
+
+    def _camera(self, camera: str) -> Camera:
+        if camera not in self._cameras:
+            raise KeyError(f"no camera sensor {camera!r}; the scenario's cameras: {', '.join(self._cameras) or 'none'}")
+        return self._cameras[camera]
 
     def commanded_tilt(self) -> np.ndarray:
         """The wrist's commanded tilt vector (rad): inclination times the unit vector of its azimuth. Feature

@@ -4,7 +4,8 @@ Two stages, two scenes. In the circular hole-finding stage (`keyed_peg`) the key
 and the peg's bottom face presses on the gear face where both the bore and the keyway gap break it: the
 contact is not symmetric about the axis. In the square stage (`keyed_peg_square`, paper 000, III-B) the peg
 is in the bore and the key rests on the gear face, turned off the keyway: the robot turns its sixth joint
-until the key drops in, watched by an end camera on the flange and a bottom camera under the gear.
+until the key drops in, watched by an end camera on the robot (before the sixth joint, so the key moves in its
+image) and a bottom camera under the gear.
 """
 
 from __future__ import annotations
@@ -123,7 +124,7 @@ DEFAULT_MATERIALS = {
     SHAFT_MATERIAL: MaterialSpec(rgba=(0.60, 0.60, 0.62, 1), specular=0.6, shininess=0.5),
 }
 DEFAULT_LIGHTS = [LightSpec(name="lamp", pos_mm=(100.0, -150.0, 600.0), dir=(-0.15, 0.25, -1.0))]  # one room lamp
-LIGHT_MOUNTS = ("world", "flange", "table")  # the flange turns with the shaft
+LIGHT_MOUNTS = ("world", "flange", "carriage", "table")  # the flange turns with the shaft; the carriage does not
 
 
 class KeyedPegSquareParams(KeyedPegParams):
@@ -281,14 +282,16 @@ def _add_visuals(spec: mujoco.MjSpec, g: KeyedPegSquareParams, *, hole_r: float)
 class KeyedPegSquare(Scene):
     """The square stage: the keyed peg in the bore on a sixth joint, key resting on the gear face, two cameras.
 
-    Mounts: `wrist` (the F/T sensor, at the peg's top), `flange` (the peg's top, turning with it: the end
-    camera) and `table` (the gear's underside, fixed: the bottom camera, looking up through the bore).
+    Mounts: `wrist` (the F/T sensor, at the peg's top), `flange` (the peg's top, turning with it), `carriage`
+    (the robot's end before its sixth joint, at the peg tip's mount: it moves with the robot and does not turn,
+    the end camera's bracket) and `table` (the gear's underside, fixed: the bottom camera, looking up through
+    the bore).
     """
 
     name = "keyed_peg_square"
     Params = KeyedPegSquareParams
     features = frozenset({"turn", "cameras"})
-    mounts = ("wrist", "flange", "table")
+    mounts = ("wrist", "flange", "carriage", "table")
 
     @classmethod
     def facts(cls, scenario: ScenarioSpec) -> SceneFacts:
@@ -330,6 +333,9 @@ class KeyedPegSquare(Scene):
             add_lights(spec.worldbody, g.lights, "table", [0.0, 0.0, -g.plate_thickness_mm * MM])
 
         def finish(spec: mujoco.MjSpec) -> None:
+            robot_end = spec.body(carriage.CARRIAGE)
+            mount_sensors(spec, scenario, "carriage", robot_end, [0.0, 0.0, 0.0])
+            add_lights(robot_end, g.lights, "carriage", [0.0, 0.0, 0.0])
             for geom in spec.geoms:
                 if geom.name.startswith(("ring", "keyway")):
                     geom.material = GEAR_MATERIAL

@@ -81,32 +81,37 @@ def test_an_imaging_model_that_only_integrates_gives_mujocos_frame(scenario) -> 
 
 
 def test_defocus_blurs_the_gear_face_below_the_key_in_focus(scenario) -> None:
-    """The end camera is focused at its look-at point on the key's top end, 46.8 mm off; the gear face lies about
-    99 mm off along the axis. f = 300.8 px x 42.2 um = 12.69 mm, at f/4 a 3.17 mm aperture: the gear face's circle
-    is 3.17 x 12.69 x 52 / (98.8 x 34.1) mm = 0.62 mm, 14.7 px; the key face's, under a pixel."""
+    """The end camera is focused at its look-at point in the key's top plane, 213.2 mm off (52.3, 52.3 and 200 mm);
+    its axis meets the gear face 50 mm lower, 266.5 mm off. f = 592.0 px x 42.2 um = 24.98 mm, at f/4 a 6.245 mm
+    aperture: the gear face's circle there is 6.245 x 24.98 x 53.3 / (266.5 x 188.2) mm = 0.166 mm, 3.93 px (the
+    visible face lies nearer and farther about it); the key face's, under a pixel. The gear face is given turning
+    marks 2 mm apart (about 5 pixels): a Gaussian of sigma = b / 4 = 0.9 px keeps exp(-2 pi² sigma² / 5²) = 0.53 of
+    such a wave, so the face's detail falls below 0.7 of the sharp frame's."""
     lens = {**SENSOR, "f_number": 4.0, "pixel_pitch_um": 42.2}
-    quiet = varied(scenario, sensors={"end_camera": {"noise_sigma": 0.0}})
+    turned = {"kind": "turned", "period_mm": 2.0, "contrast": 0.5, "scratches": 0}
+    quiet = varied(scenario, geometry={"materials": {"machined_steel": {"texture": turned}}},
+                   sensors={"end_camera": {"noise_sigma": 0.0}})  # fmt: skip
     with_lens = varied(quiet, sensors={"end_camera": {"imaging": lens}})
     rig, robot = open_carriage(with_lens)
-    rig.set_light("intense")
+    rig.set_light("normal")
     robot.place({"x_mm": 0.0, "y_mm": 0.0, "deflection_deg": 30.0})
     camera = rig.sensors["end_camera"]
     labels = camera.labels(rig.data)
     diameters = camera.blur_diameters(camera.renderer(), rig.data, camera.params.imaging)
     key = labels == rig.model.geom("key_face").id
     gear = np.isin(labels, [i for i in range(rig.model.ngeom) if rig.model.geom(i).name.startswith("gear_body")])
-    assert key.sum() > 500 and gear.sum() > 1000
+    assert key.sum() > 400 and gear.sum() > 1000
     assert np.median(diameters[key]) < 1.0
-    assert 11.0 < np.median(diameters[gear]) < 18.0
-    sharp = frame(quiet, light="intense").astype(float).mean(axis=2)
-    blurred = frame(with_lens, light="intense").astype(float).mean(axis=2)
+    assert 3.0 < np.median(diameters[gear]) < 4.8
+    sharp = frame(quiet, light="normal").astype(float).mean(axis=2)
+    blurred = frame(with_lens, light="normal").astype(float).mean(axis=2)
     inside = gear[1:-1, 1:-1] & gear[:-2, 1:-1] & gear[2:, 1:-1] & gear[1:-1, :-2] & gear[1:-1, 2:]
 
     def detail(image: np.ndarray) -> float:  # the Laplacian's energy over the gear face
         laplacian = 4 * image[1:-1, 1:-1] - image[:-2, 1:-1] - image[2:, 1:-1] - image[1:-1, :-2] - image[1:-1, 2:]
         return float(np.abs(laplacian[inside]).mean())
 
-    assert detail(blurred) < 0.5 * detail(sharp)
+    assert detail(blurred) < 0.7 * detail(sharp)
 
 
 def test_shot_noise_grows_with_the_light(scenario) -> None:
