@@ -170,6 +170,17 @@ def contract_row(trial: int, strategy: str, **fields):
     return row
 
 
+def square_scenario(tmp_path_factory: pytest.TempPathFactory, initial_error: dict | None = None):
+    """The shipped square-stage scenario (keyed_60mm_square) as a campaign loads it, for a module's fixtures."""
+    from pih.load import load_campaign
+
+    path = tmp_path_factory.mktemp("square") / "square.yaml"
+    campaign = small_campaign(scenario="keyed_60mm_square", strategies=["square_blind"],
+                              initial_error=initial_error or SQUARE_START, reference=None)  # fmt: skip
+    path.write_text(yaml.safe_dump(campaign))
+    return load_campaign(path).scenario
+
+
 def small_campaign_file(tmp_path_factory: pytest.TempPathFactory, trials: int) -> Path:
     """`small_campaign(trials=...)` written to a file of its own, for a module's fixtures."""
     import json

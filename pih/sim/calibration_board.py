@@ -61,8 +61,13 @@ class BoardPicture:
 def board_image(spec: mujoco.MjSpec, model: mujoco.MjModel, camera: str, params: CameraParams,
                 board: BoardSpec) -> np.ndarray:  # fmt: skip
     """The camera's RGB frame of `board`, the scene's model at its reference pose (the mount where the scene
-    puts it at rest). Cached per process, model, camera and board."""
-    key = (id(model), camera, board.model_dump_json())
+    puts it at rest). Cached per process by what the picture depends on: the camera's pose on its body, its
+    field of view and image size, and the board."""
+    index = model.camera(camera).id
+    body = model.body(int(model.cam_bodyid[index])).name
+    # the picture holds the board alone, so it depends on the camera's pose on its body, its lens and image size
+    key = (body, *model.cam_pos[index], *model.cam_quat[index], params.fovy_deg, params.width, params.height,
+           board.model_dump_json())  # fmt: skip
     if key not in _IMAGES:
         _IMAGES[key] = _render(spec, model, camera, params, board)
     return _IMAGES[key]
@@ -113,4 +118,4 @@ def _add_board(spec: mujoco.MjSpec, parent: mujoco.MjsBody, origin_m: np.ndarray
         box(f"calibration_margin_x{side:+d}", side * (half_x + s / 2), 0.0, s / 2, half_y, white.name)
 
 
-_IMAGES: dict[tuple[int, str, str], np.ndarray] = {}
+_IMAGES: dict[tuple[object, ...], np.ndarray] = {}

@@ -61,7 +61,7 @@ class KeywayVisionParams(CircumferentialParams):
     end_board: BoardSpec  # the calibration board in the key's top plane, in the end camera mount's frame
     bottom_board: BoardSpec  # the calibration board in the gear face, in the bottom camera mount's frame
     turn_speed_deg_s: PositiveFloat = 15.0
-    key_min_area_px: PositiveInt = 800
+    key_min_area_px: PositiveInt = 250
     key_min_aspect: PositiveFloat = 2.0
     key_max_aspect: PositiveFloat = 10.0
     keyway_min_area_px: PositiveInt = 20

@@ -5,11 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-import yaml
 
-from pih.load import load_campaign
 from pih.sim.calibration_board import BoardSpec
-from tests.conftest import SQUARE_START, open_carriage, small_campaign
+from tests.conftest import open_carriage, square_scenario
 
 MM = 1e-3
 END_BOARD = BoardSpec(centre_mm=(18.4, 18.4, 55.0), square_mm=4.0)  # the key's top plane, robot's end frame
@@ -18,11 +16,7 @@ BOTTOM_BOARD = BoardSpec(centre_mm=(32.2, 0.0, 20.0), square_mm=2.0)  # the gear
 
 @pytest.fixture(scope="module")
 def scenario(tmp_path_factory):
-    path = tmp_path_factory.mktemp("board") / "square.yaml"
-    campaign = small_campaign(scenario="keyed_60mm_square", strategies=["square_blind"], initial_error=SQUARE_START,
-                              reference=None)  # fmt: skip
-    path.write_text(yaml.safe_dump(campaign))
-    return load_campaign(path).scenario
+    return square_scenario(tmp_path_factory)
 
 
 def test_the_inner_corners_are_where_the_layout_puts_them() -> None:

@@ -6,11 +6,9 @@ import math
 
 import numpy as np
 import pytest
-import yaml
 
-from pih.load import load_campaign
 from pih.sim.scenes.keyed_peg import KEY_FACE
-from tests.conftest import open_carriage, small_campaign, without_noise
+from tests.conftest import open_carriage, square_scenario, without_noise
 
 MM = 1e-3
 PRESS_N = 10.0
@@ -26,11 +24,7 @@ SQUARE_START = {
 
 @pytest.fixture(scope="module")
 def scenario(tmp_path_factory):
-    path = tmp_path_factory.mktemp("square") / "square.yaml"
-    campaign = small_campaign(scenario="keyed_60mm_square", strategies=["square_blind"], initial_error=SQUARE_START,
-                              reference=None)  # fmt: skip
-    path.write_text(yaml.safe_dump(campaign))
-    return without_noise(load_campaign(path).scenario)
+    return without_noise(square_scenario(tmp_path_factory, SQUARE_START))
 
 
 def pressed(scenario, *, deflection_deg: float, hold_s: float = 0.4):
