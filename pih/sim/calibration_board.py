@@ -61,25 +61,25 @@ class BoardPicture:
 def board_image(spec: mujoco.MjSpec, model: mujoco.MjModel, camera: str, params: CameraParams,
                 board: BoardSpec) -> np.ndarray:  # fmt: skip
     """The camera's RGB frame of `board`, the scene's model at its reference pose (the mount where the scene
-    puts it at rest). Cached per process by what the picture depends on: the camera's pose on its body, its
-    field of view and image size, and the board."""
+    puts it at rest). A mount is its body's axes moved to where the scene attached the camera's mount, so the
+    mount's origin is the camera's place on its body less its `pos_mm`. Cached per process by what the picture
+    depends on (it holds the board alone): the camera's pose on its body, its field of view and image size,
+    and the board."""
     index = model.camera(camera).id
     body = model.body(int(model.cam_bodyid[index])).name
-    # the picture holds the board alone, so it depends on the camera's pose on its body, its lens and image size
     key = (body, *model.cam_pos[index], *model.cam_quat[index], params.fovy_deg, params.width, params.height,
            board.model_dump_json())  # fmt: skip
     if key not in _IMAGES:
-        _IMAGES[key] = _render(spec, model, camera, params, board)
+        mount_origin = model.cam_pos[index] - np.asarray(params.pos_mm) * MM  # in the body's frame
+        _IMAGES[key] = _render(spec, body, mount_origin, camera, params, board)
     return _IMAGES[key]
 
 
-def _render(spec: mujoco.MjSpec, model: mujoco.MjModel, camera: str, params: CameraParams,
+def _render(spec: mujoco.MjSpec, body: str, mount_origin: np.ndarray, camera: str, params: CameraParams,
             board: BoardSpec) -> np.ndarray:  # fmt: skip
-    index = model.camera(camera).id
-    body = model.body(int(model.cam_bodyid[index])).name or "world"
-    mount_origin = model.cam_pos[index] - np.asarray(params.pos_mm) * MM  # the mount's origin in the body frame
+    """The board alone (geom group 4 only) from `camera`, in a copy of the scene's spec at its reference pose."""
     with_board = spec.copy()
-    parent = with_board.worldbody if body == "world" else with_board.body(body)
+    parent = with_board.worldbody if body in ("", "world") else with_board.body(body)
     _add_board(with_board, parent, mount_origin, board)
     board_model = with_board.compile()
     data = mujoco.MjData(board_model)

@@ -78,6 +78,21 @@ def test_a_camera_on_the_turning_flange_is_refused(write_campaign) -> None:
         load_campaign(write_campaign(data))
 
 
+def test_an_end_camera_fixed_over_the_gear_maps_its_corners_without_the_robots_position(write_campaign) -> None:
+    """The same camera on the table (whose frame's origin is 20 mm under the gear face): 20 mm higher in that frame,
+    and its board in the plane where the key's top rests, 50 mm above the gear face (70 mm in the table's frame)."""
+    fixed = {"mount": "table", "pos_mm": [70.7, 70.7, 270.0], "look_at_mm": [18.4, 18.4, 70.0]}
+    board = {"centre_mm": [18.4, 18.4, 70.0], "square_mm": 4.0}
+    data = square_campaign(
+        {"from": "square_vision_morphology", "params": {"end_board": board}}, deflection=(60.0, 60.0)
+    )
+    data["scenario"] = {"from": "keyed_60mm_square", "sensors": {"end_camera": fixed}}
+    row = run_trial(plan(load_campaign(write_campaign(data)))[0]).row
+    assert row["identified_q"] and row["q_corner_error_mm"] < 1.0
+    assert abs(row["alpha_deg"] + row["initial_error"]["deflection_deg"]) < 1.5
+    assert row["success"], row["reason"]
+
+
 def test_a_detector_that_ignores_the_image_cannot_match_the_real_one(write_campaign) -> None:
     """The key moves across the end camera's image as the shaft turns (the camera is on the robot before its sixth
     joint), so a detector must read each frame. Q is found as the strategy finds it (morphology's mask, the key's
