@@ -21,15 +21,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_car
-    date: '2026-12-25T09:51:33+00:00'
+    date: '2026-12-25T11:14:54+00:00'
     trials: 20
     seed: 104
     campaign_hash: fdb551ec942f36e5ec5581d6a7710833818fe598726224978aced62c607a6b60
-    code: {version: 0.1.0, commit: b6f5392a2049c08e6b633e71b778378c19cae3ba, dirty: false, source_sha256: 490927a8265a3af7f3e008c56af80cf4d1a831099f4b3da05362e8d7131f99c5}
+    code: {version: 0.1.0, commit: ddc241a9608f04cfd074bc78dc906d917bf958f6, dirty: false, source_sha256: 18b7d5d1f3f546730a689015f1be763c5a92e9f0127dfc033e198c73e5490cac}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_car.reference.jsonl
-    rows_sha256: 6fe62431c4f84d307e1bdc4068d6c67c3a9b3adc091b73fa421237b1bebdfb29
+    rows_sha256: b18e9bd1a4d9539846efbf2b2daeb6da017ecfca73c8b66d2cc942f1ca74f918
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 Haswell
       cpu: AuthenticAMD family 26 model 2 AMD EPYC

@@ -19,15 +19,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_keyed
-    date: '2026-12-25T09:51:46+00:00'
+    date: '2026-12-25T11:15:18+00:00'
     trials: 20
     seed: 102
     campaign_hash: cf65f5b1c7fd982df774df50c2aaf6e19b1a4780192c3d20859feb40eac04928
-    code: {version: 0.1.0, commit: b6f5392a2049c08e6b633e71b778378c19cae3ba, dirty: false, source_sha256: 490927a8265a3af7f3e008c56af80cf4d1a831099f4b3da05362e8d7131f99c5}
+    code: {version: 0.1.0, commit: ddc241a9608f04cfd074bc78dc906d917bf958f6, dirty: true, source_sha256: 18b7d5d1f3f546730a689015f1be763c5a92e9f0127dfc033e198c73e5490cac}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {'models:regression/ga_svm.skops': 73e893f1011324305b5f9fd19793171bd478832e1e9754f78f4472acce5bb220}
     rows: regression_keyed.reference.jsonl
-    rows_sha256: eb575d51ef3a7c69524e9a433d7eda12fd114bbb3e63ad048a1976eff37ca310
+    rows_sha256: 94f6b66cc71d203dbfc77a11733c5c11a6f85216952411aeeb029ce784e76be2
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 Haswell
       cpu: AuthenticAMD family 26 model 2 AMD EPYC

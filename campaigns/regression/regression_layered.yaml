@@ -25,15 +25,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_layered
-    date: '2026-12-25T09:51:55+00:00'
+    date: '2026-12-25T11:15:37+00:00'
     trials: 8
     seed: 105
     campaign_hash: 0ec606b7988e7f622acb5234c460f0c7ccf0a71e35346a5c1f55cf5e306bcdd1
-    code: {version: 0.1.0, commit: b6f5392a2049c08e6b633e71b778378c19cae3ba, dirty: false, source_sha256: 490927a8265a3af7f3e008c56af80cf4d1a831099f4b3da05362e8d7131f99c5}
+    code: {version: 0.1.0, commit: ddc241a9608f04cfd074bc78dc906d917bf958f6, dirty: true, source_sha256: 18b7d5d1f3f546730a689015f1be763c5a92e9f0127dfc033e198c73e5490cac}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_layered.reference.jsonl
-    rows_sha256: 15c2cd995f5d00aae436b3bd8f9cc0112eae620d5a917af52433e7b64c586b68
+    rows_sha256: e22f7196e2fd5c42c92e648d506fcb6390474c1683fcf7e76fad972caab48f3a
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 Haswell
       cpu: AuthenticAMD family 26 model 2 AMD EPYC

@@ -20,15 +20,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_round
-    date: '2026-12-25T09:52:09+00:00'
+    date: '2026-12-25T11:16:02+00:00'
     trials: 30
     seed: 101
     campaign_hash: e695c7fda4d019b4dd22e77e5553e7759b4cd565d1b125257e9cbf09e2fda7ac
-    code: {version: 0.1.0, commit: b6f5392a2049c08e6b633e71b778378c19cae3ba, dirty: false, source_sha256: 490927a8265a3af7f3e008c56af80cf4d1a831099f4b3da05362e8d7131f99c5}
+    code: {version: 0.1.0, commit: ddc241a9608f04cfd074bc78dc906d917bf958f6, dirty: true, source_sha256: 18b7d5d1f3f546730a689015f1be763c5a92e9f0127dfc033e198c73e5490cac}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_round.reference.jsonl
-    rows_sha256: 4ad8e51b34d9cac0ac0241181a5caa32a25a5812a0c88ed74127cc1a9e624d14
+    rows_sha256: caa17d841dbe430e5c2596e47ea50ad9793af167975a2d1320d78cd608d52476
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 Haswell
       cpu: AuthenticAMD family 26 model 2 AMD EPYC

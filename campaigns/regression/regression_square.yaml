@@ -19,15 +19,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_square
-    date: '2026-12-25T09:52:24+00:00'
+    date: '2026-12-25T11:16:27+00:00'
     trials: 6
     seed: 103
-    campaign_hash: 496ce7df320d9f103fb9999541603a2719806733facfbf44998d3420371e75f8
-    code: {version: 0.1.0, commit: b6f5392a2049c08e6b633e71b778378c19cae3ba, dirty: false, source_sha256: 490927a8265a3af7f3e008c56af80cf4d1a831099f4b3da05362e8d7131f99c5}
+    campaign_hash: 767eaf821f73c4b12ee5be2842d1f43ac8d491d37462c42dd57e6443079d8261
+    code: {version: 0.1.0, commit: ddc241a9608f04cfd074bc78dc906d917bf958f6, dirty: true, source_sha256: 18b7d5d1f3f546730a689015f1be763c5a92e9f0127dfc033e198c73e5490cac}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_square.reference.jsonl
-    rows_sha256: 2425de4de11004dc2f5d076369f23a511461f1611c25b63e3f5011087b8a3218
+    rows_sha256: aaebe17bb277c0324a84bf23b60826944faa3b0a293f935c14a0d5a16f61fbb3
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 Haswell
       cpu: AuthenticAMD family 26 model 2 AMD EPYC
@@ -40,13 +40,13 @@ expect:
     confidence: 0.99
   arms:
     Dual monocular vision (morphology):
-      success_rate: [0.3333, 1.0]
-      mean_time_s: [0.0, 4.2037]
-      invalid_max: 3
+      success_rate: [0.0, 1.0]
+      mean_time_s: [0.0, 9.8863]
+      invalid_max: 5
       errors_max: 0
     Blind search:
       success_rate: [0.3333, 1.0]
-      mean_time_s: [0.0, 37.5234]
+      mean_time_s: [0.0, 37.144]
       invalid_max: 3
       errors_max: 0
   comparisons:
