@@ -1,9 +1,11 @@
 # yaml-language-server: $schema=../../docs/campaign.schema.json
 # CI regression: the keyed peg's square stage (paper 000, IV-B): vision-guided turn against the blind search.
 name: regression_square
-description: Keyway alignment from the cameras (morphology) and the blind clockwise search, 6 deflections.
+description: Keyway alignment from the cameras (morphology) and the blind clockwise search, 10 deflections.
 seed: 103
-trials: 6                        # each trial renders frames, and the blind search walks up to 45°: about 25 s
+trials: 10                       # each trial renders frames, and the blind search walks up to 45°: about 40 s.
+                                 # 6 left only 3 paired successes (3 of 6 vision trials failed on the
+                                 # key-corner camera), too few for the comparison below at alpha = 0.05
 scenario: keyed_60mm_square
 initial_error:
   position: {kind: fixed}
@@ -19,15 +21,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_square
-    date: '2026-12-25T11:16:27+00:00'
-    trials: 6
+    date: '2026-12-25T11:51:36+00:00'
+    trials: 10
     seed: 103
-    campaign_hash: 767eaf821f73c4b12ee5be2842d1f43ac8d491d37462c42dd57e6443079d8261
-    code: {version: 0.1.0, commit: ddc241a9608f04cfd074bc78dc906d917bf958f6, dirty: true, source_sha256: 18b7d5d1f3f546730a689015f1be763c5a92e9f0127dfc033e198c73e5490cac}
+    campaign_hash: 1c6b6425e52c7b0ef46147929a3fddc3d8eaf9a483f2d071d1ab8cb863b650d0
+    code: {version: 0.1.0, commit: 3039aba4fbed04980a3db33d943cc83598079c2a, dirty: true, source_sha256: 18b7d5d1f3f546730a689015f1be763c5a92e9f0127dfc033e198c73e5490cac}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_square.reference.jsonl
-    rows_sha256: aaebe17bb277c0324a84bf23b60826944faa3b0a293f935c14a0d5a16f61fbb3
+    rows_sha256: a39201d7b36b28d2a2805ac740c10003c90e25761fd132bb0696b1fcdd51e412
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 Haswell
       cpu: AuthenticAMD family 26 model 2 AMD EPYC
@@ -40,14 +42,14 @@ expect:
     confidence: 0.99
   arms:
     Dual monocular vision (morphology):
-      success_rate: [0.0, 1.0]
-      mean_time_s: [0.0, 9.8863]
-      invalid_max: 5
+      success_rate: [0.1, 1.0]
+      mean_time_s: [0.6504, 4.2409]
+      invalid_max: 6
       errors_max: 0
     Blind search:
-      success_rate: [0.3333, 1.0]
-      mean_time_s: [0.0, 37.144]
-      invalid_max: 3
+      success_rate: [0.6, 1.0]
+      mean_time_s: [0.0, 32.358]
+      invalid_max: 4
       errors_max: 0
   comparisons:
   - {name: vision faster than the blind search, metric: time_s, a: Dual monocular vision (morphology), relation: <, b: Blind
