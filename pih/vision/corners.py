@@ -15,7 +15,7 @@ out; a fixed half pixel would put a key tilted by 17 degrees about 0.8 px outsid
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import cv2
 import numpy as np
@@ -82,12 +82,12 @@ def regions(mask: np.ndarray) -> list[Region]:
     sizes = stats[1:count, cv2.CC_STAT_AREA]
     rows, cols = np.divmod(pixels, mask.shape[1])
     centres = np.column_stack((cols + 0.5, rows + 0.5)).astype(np.float32)
-    found = [_fit(points) for points in np.split(centres, np.cumsum(sizes)[:-1])] if count > 1 else []
     height, width = mask.shape
     left, top = stats[1:count, cv2.CC_STAT_LEFT], stats[1:count, cv2.CC_STAT_TOP]
     right, bottom = left + stats[1:count, cv2.CC_STAT_WIDTH], top + stats[1:count, cv2.CC_STAT_HEIGHT]
     at_edge = (left == 0) | (top == 0) | (right == width) | (bottom == height)
-    found = [replace(region, at_edge=bool(edge)) for region, edge in zip(found, at_edge, strict=True)]
+    groups = np.split(centres, np.cumsum(sizes)[:-1]) if count > 1 else []
+    found = [_fit(points, at_edge=bool(edge)) for points, edge in zip(groups, at_edge, strict=True)]
     return sorted(found, key=lambda region: region.area_px, reverse=True)
 
 
@@ -96,7 +96,7 @@ def best_region(mask: np.ndarray, shape: ShapeFilter) -> Region | None:
     return next((region for region in regions(mask) if shape.accepts(region)), None)
 
 
-def _fit(points: np.ndarray) -> Region:
+def _fit(points: np.ndarray, *, at_edge: bool) -> Region:
     """The rectangle of one region's pixel centres, grown to the region's outline (see the module docstring)."""
     (cu, cv), (w, h), angle = cv2.minAreaRect(points)
     area = len(points)
@@ -113,6 +113,7 @@ def _fit(points: np.ndarray) -> Region:
         rectangularity=min(area / ((w + 1.0) * (h + 1.0)), 1.0),
         aspect=long / short,
         centre_px=centre,
+        at_edge=at_edge,
     )
 
 

@@ -39,8 +39,7 @@ def brightest_class_mask(image: np.ndarray) -> np.ndarray:
     if lit.size == 0:
         return np.zeros(grey.shape, dtype=bool)
     second, _ = cv2.threshold(lit.reshape(1, -1), 0, 255, cv2.THRESH_BINARY | cv2.THRESH_OTSU)
-    binary = np.where(grey > second, 255, 0).astype(np.uint8)
-    return cv2.morphologyEx(binary, cv2.MORPH_OPEN, _OPENING) != 0
+    return threshold_mask(image, threshold=int(second))
 
 
 def _rgb(image: np.ndarray) -> np.ndarray:
