@@ -21,15 +21,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_car
-    date: '2026-12-25T11:14:54+00:00'
+    date: '2026-12-25T11:56:07+00:00'
     trials: 20
     seed: 104
     campaign_hash: fdb551ec942f36e5ec5581d6a7710833818fe598726224978aced62c607a6b60
-    code: {version: 0.1.0, commit: ddc241a9608f04cfd074bc78dc906d917bf958f6, dirty: false, source_sha256: 18b7d5d1f3f546730a689015f1be763c5a92e9f0127dfc033e198c73e5490cac}
+    code: {version: 0.1.0, commit: 14b3031aeb72460fefed3b5346d60ba7082294f2, dirty: false, source_sha256: e91247a5ac5e3e40d5bb2e1b930d38ad64973f68449d3ae2bafc58439fc86299}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_car.reference.jsonl
-    rows_sha256: b18e9bd1a4d9539846efbf2b2daeb6da017ecfca73c8b66d2cc942f1ca74f918
+    rows_sha256: 49890b12caa2b478acf9e968bc8126b28b75d74ec0b1a42ec4078c66fa38cb27
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 Haswell
       cpu: AuthenticAMD family 26 model 2 AMD EPYC

@@ -19,15 +19,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_keyed
-    date: '2026-12-25T11:15:18+00:00'
+    date: '2026-12-25T11:56:22+00:00'
     trials: 20
     seed: 102
     campaign_hash: cf65f5b1c7fd982df774df50c2aaf6e19b1a4780192c3d20859feb40eac04928
-    code: {version: 0.1.0, commit: ddc241a9608f04cfd074bc78dc906d917bf958f6, dirty: true, source_sha256: 18b7d5d1f3f546730a689015f1be763c5a92e9f0127dfc033e198c73e5490cac}
+    code: {version: 0.1.0, commit: 14b3031aeb72460fefed3b5346d60ba7082294f2, dirty: true, source_sha256: e91247a5ac5e3e40d5bb2e1b930d38ad64973f68449d3ae2bafc58439fc86299}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {'models:regression/ga_svm.skops': 73e893f1011324305b5f9fd19793171bd478832e1e9754f78f4472acce5bb220}
     rows: regression_keyed.reference.jsonl
-    rows_sha256: 94f6b66cc71d203dbfc77a11733c5c11a6f85216952411aeeb029ce784e76be2
+    rows_sha256: 904cd09a2f8b1305936660fe53998a51942b24e460cc966042be1a437ffee421
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 Haswell
       cpu: AuthenticAMD family 26 model 2 AMD EPYC

@@ -25,15 +25,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_layered
-    date: '2026-12-25T11:15:37+00:00'
+    date: '2026-12-25T11:56:34+00:00'
     trials: 8
     seed: 105
     campaign_hash: 0ec606b7988e7f622acb5234c460f0c7ccf0a71e35346a5c1f55cf5e306bcdd1
-    code: {version: 0.1.0, commit: ddc241a9608f04cfd074bc78dc906d917bf958f6, dirty: true, source_sha256: 18b7d5d1f3f546730a689015f1be763c5a92e9f0127dfc033e198c73e5490cac}
+    code: {version: 0.1.0, commit: 14b3031aeb72460fefed3b5346d60ba7082294f2, dirty: true, source_sha256: e91247a5ac5e3e40d5bb2e1b930d38ad64973f68449d3ae2bafc58439fc86299}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_layered.reference.jsonl
-    rows_sha256: e22f7196e2fd5c42c92e648d506fcb6390474c1683fcf7e76fad972caab48f3a
+    rows_sha256: 7ef8c0bd77cfa1504295977f7e91f27abf8ce1c06d65594d1e3c35a757ca5038
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 Haswell
       cpu: AuthenticAMD family 26 model 2 AMD EPYC

@@ -20,15 +20,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_round
-    date: '2026-12-25T11:16:02+00:00'
+    date: '2026-12-25T11:56:50+00:00'
     trials: 30
     seed: 101
     campaign_hash: e695c7fda4d019b4dd22e77e5553e7759b4cd565d1b125257e9cbf09e2fda7ac
-    code: {version: 0.1.0, commit: ddc241a9608f04cfd074bc78dc906d917bf958f6, dirty: true, source_sha256: 18b7d5d1f3f546730a689015f1be763c5a92e9f0127dfc033e198c73e5490cac}
+    code: {version: 0.1.0, commit: 14b3031aeb72460fefed3b5346d60ba7082294f2, dirty: true, source_sha256: e91247a5ac5e3e40d5bb2e1b930d38ad64973f68449d3ae2bafc58439fc86299}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_round.reference.jsonl
-    rows_sha256: caa17d841dbe430e5c2596e47ea50ad9793af167975a2d1320d78cd608d52476
+    rows_sha256: 0a2b92c9e8596e20e7282b242a60bc33a3013e977e0880b13d72ee7a9b5bad90
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 Haswell
       cpu: AuthenticAMD family 26 model 2 AMD EPYC

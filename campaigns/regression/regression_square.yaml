@@ -21,15 +21,15 @@ strategies:
 expect:
   blessed:
     run: /tmp/ref-regression_square
-    date: '2026-12-25T11:51:36+00:00'
+    date: '2026-12-25T11:57:15+00:00'
     trials: 10
     seed: 103
     campaign_hash: 1c6b6425e52c7b0ef46147929a3fddc3d8eaf9a483f2d071d1ab8cb863b650d0
-    code: {version: 0.1.0, commit: 3039aba4fbed04980a3db33d943cc83598079c2a, dirty: true, source_sha256: 18b7d5d1f3f546730a689015f1be763c5a92e9f0127dfc033e198c73e5490cac}
+    code: {version: 0.1.0, commit: 14b3031aeb72460fefed3b5346d60ba7082294f2, dirty: true, source_sha256: e91247a5ac5e3e40d5bb2e1b930d38ad64973f68449d3ae2bafc58439fc86299}
     versions: {mujoco: 4.0.1, numpy: 2.4.6}
     models: {}
     rows: regression_square.reference.jsonl
-    rows_sha256: a39201d7b36b28d2a2805ac740c10003c90e25761fd132bb0696b1fcdd51e412
+    rows_sha256: 4fca6aef6ca0222d16e5f3fc1264c55f303106325c8c69bfacb7e389b0efbe8f
     float_identity:
       blas: scipy-openblas 0.3.31.188.0 Haswell
       cpu: AuthenticAMD family 26 model 2 AMD EPYC
