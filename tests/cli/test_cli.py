@@ -222,8 +222,11 @@ def test_ctrl_c_during_start_up_is_a_clean_exit(write_campaign, tmp_path: Path) 
 
 
 SWALLOWED_INTERRUPT = """
-import time, weakref
+import signal, time, weakref
 from pih.cli import install_interrupt_handling, interrupted
+# SIGINT as a terminal leaves it, even where the suite itself runs with SIGINT ignored (a shell's background
+# job): pih keeps an ignored SIGINT ignored, as under nohup, and would then install nothing to test here
+signal.signal(signal.SIGINT, signal.default_int_handler)
 install_interrupt_handling()
 class Held: pass
 def raise_interrupt(_): raise KeyboardInterrupt  # as the handler does when SIGINT lands in a weakref callback
