@@ -3,7 +3,7 @@
 name: regression_square
 description: Keyway alignment from the cameras (morphology) and the blind clockwise search, 10 deflections.
 seed: 103
-trials: 10                       # each trial renders frames, and the blind search walks up to 45°: about 40 s.
+trials: 10                       # each trial renders frames, and the blind search walks up to 45°: about 30 s.
                                  # 6 left only 3 paired successes (3 of 6 vision trials failed on the
                                  # key-corner camera), too few for the comparison below at alpha = 0.05
 scenario: keyed_60mm_square
